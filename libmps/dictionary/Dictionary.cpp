@@ -1,0 +1,510 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dictionary/Dictionary.hpp"
+
+#include "core/Error.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace mps
+{
+struct Dictionary::State
+{
+    YAML::Node yaml;
+    std::filesystem::path file;
+    std::string path;
+    mutable std::set<std::string> used;
+    mutable std::vector<std::shared_ptr<State>> children;
+};
+
+namespace
+{
+std::string markText(const std::filesystem::path& file, const YAML::Mark& mark)
+{
+    std::ostringstream out;
+    out << file.string();
+    if (mark.line >= 0)
+    {
+        out << ':' << mark.line + 1 << ':' << mark.column + 1;
+    }
+    return out.str();
+}
+
+std::string describe(const YAML::Node& node)
+{
+    if (node.IsScalar())
+    {
+        return "'" + node.Scalar() + "'";
+    }
+    if (node.IsSequence())
+    {
+        return "a list";
+    }
+    if (node.IsMap())
+    {
+        return "a dictionary";
+    }
+    return "nothing";
+}
+
+template<class T>
+const char* typeName();
+template<>
+const char* typeName<double>() { return "a number"; }
+template<>
+const char* typeName<int>() { return "an integer"; }
+template<>
+const char* typeName<bool>() { return "true or false"; }
+template<>
+const char* typeName<std::string>() { return "a word"; }
+
+// yaml-cpp accepts "1e-3" as double but also silently truncates nothing; we parse numbers with
+// strtod ourselves so that "1.0e-06", "1e-6" and ".5" all read the same and junk is rejected.
+bool parseDouble(const std::string& text, double& value)
+{
+    if (text.empty())
+    {
+        return false;
+    }
+    char* end = nullptr;
+    value = std::strtod(text.c_str(), &end);
+    return end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+bool parseInt(const std::string& text, int& value)
+{
+    double d = 0;
+    if (!parseDouble(text, d) || d != std::floor(d) || std::abs(d) > 2.0e9)
+    {
+        return false;
+    }
+    value = static_cast<int>(d);
+    return true;
+}
+
+bool parseBool(const std::string& text, bool& value)
+{
+    static const std::set<std::string> yes{"true", "yes", "on"}, no{"false", "no", "off"};
+    if (yes.count(text))
+    {
+        value = true;
+        return true;
+    }
+    if (no.count(text))
+    {
+        value = false;
+        return true;
+    }
+    return false;
+}
+
+template<class T>
+bool parseScalar(const YAML::Node& node, T& value);
+template<>
+bool parseScalar<double>(const YAML::Node& node, double& value)
+{
+    return node.IsScalar() && parseDouble(node.Scalar(), value);
+}
+template<>
+bool parseScalar<int>(const YAML::Node& node, int& value)
+{
+    return node.IsScalar() && parseInt(node.Scalar(), value);
+}
+template<>
+bool parseScalar<bool>(const YAML::Node& node, bool& value)
+{
+    return node.IsScalar() && parseBool(node.Scalar(), value);
+}
+template<>
+bool parseScalar<std::string>(const YAML::Node& node, std::string& value)
+{
+    if (!node.IsScalar() || node.Scalar().empty())
+    {
+        return false;
+    }
+    value = node.Scalar();
+    return true;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+    {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+        {
+            const std::size_t above = row[j];
+            const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+} // namespace
+
+Check<double> positive() { return {[](const double& x) { return x > 0; }, "a number > 0"}; }
+Check<double> nonNegative()
+{
+    return {[](const double& x) { return x >= 0; }, "a number >= 0"};
+}
+Check<double> openInterval(double low, double high)
+{
+    std::ostringstream text;
+    text << "a number in (" << low << ", " << high << ")";
+    return {[=](const double& x) { return x > low && x < high; }, text.str()};
+}
+Check<double> atLeast(double low)
+{
+    std::ostringstream text;
+    text << "a number >= " << low;
+    return {[=](const double& x) { return x >= low; }, text.str()};
+}
+Check<int> positiveInteger() { return {[](const int& x) { return x > 0; }, "an integer > 0"}; }
+Check<int> nonNegativeInteger()
+{
+    return {[](const int& x) { return x >= 0; }, "an integer >= 0"};
+}
+
+std::string nearestWord(const std::string& word, const std::vector<std::string>& words)
+{
+    std::string best;
+    std::size_t bestDistance = std::string::npos;
+    for (const auto& candidate : words)
+    {
+        const std::size_t d = editDistance(word, candidate);
+        if (d < bestDistance)
+        {
+            best = candidate;
+            bestDistance = d;
+        }
+    }
+    return best;
+}
+
+std::string joinWords(const std::vector<std::string>& words)
+{
+    std::string text;
+    for (const auto& w : words)
+    {
+        text += (text.empty() ? "" : " ") + w;
+    }
+    return text;
+}
+
+Dictionary::Dictionary(std::shared_ptr<State> state) : state_(std::move(state)) {}
+Dictionary::~Dictionary() = default;
+Dictionary::Dictionary(const Dictionary&) = default;
+Dictionary& Dictionary::operator=(const Dictionary&) = default;
+
+Dictionary Dictionary::fromFile(const std::filesystem::path& file)
+{
+    std::ifstream in(file);
+    if (!in)
+    {
+        throw InputError(file.string(), "cannot open the dictionary (missing or unreadable)");
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    return fromString(text.str(), file.string());
+}
+
+Dictionary Dictionary::fromString(const std::string& text, const std::string& name)
+{
+    auto state = std::make_shared<State>();
+    state->file = name;
+    try
+    {
+        state->yaml = YAML::Load(text);
+    }
+    catch (const YAML::Exception& e)
+    {
+        throw InputError(markText(name, e.mark), "malformed YAML: " + e.msg);
+    }
+    if (state->yaml.IsNull())
+    {
+        state->yaml = YAML::Node(YAML::NodeType::Map);
+    }
+    if (!state->yaml.IsMap())
+    {
+        throw InputError(markText(name, state->yaml.Mark()),
+                         "expected a dictionary of 'key: value' entries, found " +
+                             describe(state->yaml));
+    }
+    return Dictionary(state);
+}
+
+YAML::Node Dictionary::node(const std::string& key) const
+{
+    state_->used.insert(key);
+    const YAML::Node& map = state_->yaml;
+    return map[key];
+}
+
+bool Dictionary::found(const std::string& key) const
+{
+    const YAML::Node& map = state_->yaml;
+    // Recorded even when absent: an optional key that was asked for is a valid suggestion.
+    state_->used.insert(key);
+    return static_cast<bool>(map[key]);
+}
+
+bool Dictionary::isDict(const std::string& key) const
+{
+    return found(key) && node(key).IsMap();
+}
+
+bool Dictionary::isList(const std::string& key) const
+{
+    return found(key) && node(key).IsSequence();
+}
+
+const std::filesystem::path& Dictionary::file() const { return state_->file; }
+const std::string& Dictionary::path() const { return state_->path; }
+
+std::string Dictionary::where() const { return markText(state_->file, state_->yaml.Mark()); }
+
+std::string Dictionary::where(const std::string& key) const
+{
+    const YAML::Node& map = state_->yaml;
+    const YAML::Node value = map[key];
+    return value ? markText(state_->file, value.Mark()) : where();
+}
+
+void Dictionary::error(const std::string& key, const std::string& message) const
+{
+    const std::string qualified = state_->path.empty() ? key : state_->path + "." + key;
+    if (key.empty())
+    {
+        throw InputError(where(), message);
+    }
+    throw InputError(where(key), "'" + qualified + "': " + message);
+}
+
+template<class T>
+T Dictionary::get(const std::string& key, const std::optional<Check<T>>& check) const
+{
+    const YAML::Node value = node(key);
+    if (!value)
+    {
+        error(key, std::string("missing; expected ") +
+                       (check ? check->expected : std::string(typeName<T>())));
+    }
+    T result{};
+    if (!parseScalar<T>(value, result))
+    {
+        error(key, std::string("expected ") + (check ? check->expected : typeName<T>()) +
+                       ", found " + describe(value));
+    }
+    if (check && !check->accepts(result))
+    {
+        error(key, "expected " + check->expected + ", found " + describe(value));
+    }
+    return result;
+}
+
+template<>
+std::vector<double> Dictionary::get(const std::string& key,
+                                    const std::optional<Check<std::vector<double>>>& check) const
+{
+    const YAML::Node value = node(key);
+    if (!value || !value.IsSequence())
+    {
+        error(key, std::string(value ? "expected a list of numbers, found " + describe(value)
+                                     : "missing; expected a list of numbers"));
+    }
+    std::vector<double> result;
+    for (const auto& item : value)
+    {
+        double x = 0;
+        if (!parseScalar<double>(item, x))
+        {
+            throw InputError(markText(state_->file, item.Mark()),
+                             "'" + key + "': expected a number, found " + describe(item));
+        }
+        result.push_back(x);
+    }
+    if (check && !check->accepts(result))
+    {
+        error(key, "expected " + check->expected);
+    }
+    return result;
+}
+
+template<>
+std::vector<std::string> Dictionary::get(
+    const std::string& key, const std::optional<Check<std::vector<std::string>>>& check) const
+{
+    const YAML::Node value = node(key);
+    if (!value || !value.IsSequence())
+    {
+        error(key, std::string(value ? "expected a list of words, found " + describe(value)
+                                     : "missing; expected a list of words"));
+    }
+    std::vector<std::string> result;
+    for (const auto& item : value)
+    {
+        std::string word;
+        if (!parseScalar<std::string>(item, word))
+        {
+            throw InputError(markText(state_->file, item.Mark()),
+                             "'" + key + "': expected a word, found " + describe(item));
+        }
+        result.push_back(word);
+    }
+    if (check && !check->accepts(result))
+    {
+        error(key, "expected " + check->expected);
+    }
+    return result;
+}
+
+template<>
+Vector Dictionary::get(const std::string& key, const std::optional<Check<Vector>>& check) const
+{
+    const YAML::Node value = node(key);
+    if (!value || !value.IsSequence() || value.size() != 3)
+    {
+        error(key, std::string("expected a vector [x, y, z], found ") +
+                       (value ? describe(value) : "nothing"));
+    }
+    Vector result;
+    for (int k = 0; k < 3; ++k)
+    {
+        if (!parseScalar<double>(value[k], result[k]))
+        {
+            throw InputError(markText(state_->file, value[k].Mark()),
+                             "'" + key + "': expected a number, found " + describe(value[k]));
+        }
+    }
+    if (check && !check->accepts(result))
+    {
+        error(key, "expected " + check->expected);
+    }
+    return result;
+}
+
+template double Dictionary::get(const std::string&, const std::optional<Check<double>>&) const;
+template int Dictionary::get(const std::string&, const std::optional<Check<int>>&) const;
+template bool Dictionary::get(const std::string&, const std::optional<Check<bool>>&) const;
+template std::string Dictionary::get(const std::string&,
+                                     const std::optional<Check<std::string>>&) const;
+
+std::string Dictionary::getWord(const std::string& key,
+                                const std::vector<std::string>& valid) const
+{
+    const auto word = get<std::string>(key);
+    if (std::find(valid.begin(), valid.end(), word) == valid.end())
+    {
+        error(key, "unknown " + key + " '" + word + "'; valid " + key + " names are: " +
+                       joinWords(valid));
+    }
+    return word;
+}
+
+std::string Dictionary::getWordOrDefault(const std::string& key, const std::string& value,
+                                         const std::vector<std::string>& valid) const
+{
+    return found(key) ? getWord(key, valid) : value;
+}
+
+Dictionary Dictionary::subDict(const std::string& key) const
+{
+    const YAML::Node value = node(key);
+    if (!value)
+    {
+        error(key, "missing; expected a dictionary");
+    }
+    if (!value.IsMap())
+    {
+        error(key, "expected a dictionary, found " + describe(value));
+    }
+    auto child = std::make_shared<State>();
+    child->yaml = value;
+    child->file = state_->file;
+    child->path = state_->path.empty() ? key : state_->path + "." + key;
+    state_->children.push_back(child);
+    return Dictionary(child);
+}
+
+std::optional<Dictionary> Dictionary::optionalSubDict(const std::string& key) const
+{
+    if (!found(key))
+    {
+        return std::nullopt;
+    }
+    return subDict(key);
+}
+
+std::vector<Dictionary> Dictionary::subDictList(const std::string& key) const
+{
+    const YAML::Node value = node(key);
+    if (!value || !value.IsSequence())
+    {
+        error(key, std::string("expected a list of dictionaries, found ") +
+                       (value ? describe(value) : "nothing"));
+    }
+    std::vector<Dictionary> list;
+    std::size_t index = 0;
+    for (const auto& item : value)
+    {
+        if (!item.IsMap())
+        {
+            throw InputError(markText(state_->file, item.Mark()),
+                             "'" + key + "': expected a dictionary, found " + describe(item));
+        }
+        auto child = std::make_shared<State>();
+        child->yaml = item;
+        child->file = state_->file;
+        child->path = (state_->path.empty() ? key : state_->path + "." + key) + "[" +
+                      std::to_string(index++) + "]";
+        state_->children.push_back(child);
+        list.push_back(Dictionary(child));
+    }
+    return list;
+}
+
+std::vector<std::string> Dictionary::keys() const
+{
+    std::vector<std::string> names;
+    for (const auto& entry : state_->yaml)
+    {
+        names.push_back(entry.first.Scalar());
+    }
+    return names;
+}
+
+void Dictionary::checkUnknownKeys() const
+{
+    std::vector<std::string> known(state_->used.begin(), state_->used.end());
+    for (const auto& entry : state_->yaml)
+    {
+        const std::string key = entry.first.Scalar();
+        if (!state_->used.count(key))
+        {
+            const std::string qualified = state_->path.empty() ? key : state_->path + "." + key;
+            std::string message = "unknown key '" + qualified + "'";
+            if (!known.empty())
+            {
+                message += "; did you mean '" + nearestWord(key, known) + "'?";
+            }
+            throw InputError(markText(state_->file, entry.first.Mark()), message);
+        }
+    }
+    for (const auto& child : state_->children)
+    {
+        Dictionary(child).checkUnknownKeys();
+    }
+}
+} // namespace mps

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "particles/Particles.hpp"
+
+namespace mps
+{
+void Particles::reserve(std::size_t n)
+{
+    position.reserve(n);
+    velocity.reserve(n);
+    pressure.reserve(n);
+    numberDensity.reserve(n);
+    type.reserve(n);
+    id.reserve(n);
+}
+
+void Particles::resize(std::size_t n)
+{
+    position.resize(n, Vector::Zero());
+    velocity.resize(n, Vector::Zero());
+    pressure.resize(n, 0.0);
+    numberDensity.resize(n, 0.0);
+    type.resize(n, ParticleType::fluid);
+    id.resize(n, 0);
+}
+
+void Particles::add(const Vector& x, ParticleType t)
+{
+    // Ids are handed out in creation order; generators create every particle through add().
+    const auto next = static_cast<Label>(id.size());
+    position.push_back(x);
+    velocity.push_back(Vector::Zero());
+    pressure.push_back(0.0);
+    numberDensity.push_back(0.0);
+    type.push_back(t);
+    id.push_back(next);
+}
+
+namespace
+{
+template<class T>
+void permuteArray(std::vector<T>& values, const std::vector<std::size_t>& order)
+{
+    std::vector<T> permuted(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        permuted[k] = values[order[k]];
+    }
+    values.swap(permuted);
+}
+} // namespace
+
+void Particles::permute(const std::vector<std::size_t>& order)
+{
+    permuteArray(position, order);
+    permuteArray(velocity, order);
+    permuteArray(pressure, order);
+    permuteArray(numberDensity, order);
+    permuteArray(type, order);
+    permuteArray(id, order);
+}
+
+std::array<std::size_t, 3> Particles::countByType() const
+{
+    std::array<std::size_t, 3> counts{0, 0, 0};
+    for (const auto t : type)
+    {
+        ++counts[static_cast<int>(t)];
+    }
+    return counts;
+}
+} // namespace mps

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  The particle set as a structure of arrays: position, velocity, pressure, numberDensity, type
+//  and id. Each array name is also the particles.vtu array name. The solver keeps particles
+//  ordered by neighbour-search cell for locality; `id` is the stable identity across reorderings.
+#include "core/Types.hpp"
+#include "particles/ParticleType.hpp"
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace mps
+{
+struct Particles
+{
+    int dimension = 3;
+    std::vector<Vector> position;
+    std::vector<Vector> velocity;
+    std::vector<Scalar> pressure;
+    std::vector<Scalar> numberDensity;
+    std::vector<ParticleType> type;
+    std::vector<Label> id;
+
+    std::size_t size() const { return position.size(); }
+    bool empty() const { return position.empty(); }
+
+    void reserve(std::size_t n);
+    void resize(std::size_t n);
+    void clear() { resize(0); }
+    //- Appends one particle at rest with zero pressure; its id is its creation index.
+    void add(const Vector& x, ParticleType t);
+
+    //- Reorders every array so that new index k holds old particle order[k].
+    void permute(const std::vector<std::size_t>& order);
+
+    //- Number of particles of each type, indexed by ParticleType.
+    std::array<std::size_t, 3> countByType() const;
+
+    bool isFluid(std::size_t i) const { return type[i] == ParticleType::fluid; }
+};
+} // namespace mps
