@@ -2,7 +2,7 @@
 # libmps: one folder per concept of the method. Sources are picked up per module so that a new
 # file in a module needs no edit here.
 set(mpsModules core dictionary particles kernel neighbour operators pressure boundary scheme time
-    io sampling geometry)
+    io sampling geometry simulation)
 set(mpsSources)
 foreach(module ${mpsModules})
     file(GLOB moduleSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)

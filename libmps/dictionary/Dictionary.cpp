@@ -465,7 +465,7 @@ std::vector<Dictionary> Dictionary::subDictList(const std::string& key) const
                              "'" + key + "': expected a dictionary, found " + describe(item));
         }
         auto child = std::make_shared<State>();
-        child->yaml = item;
+        child->yaml = YAML::Node(item);
         child->file = state_->file;
         child->path = (state_->path.empty() ? key : state_->path + "." + key) + "[" +
                       std::to_string(index++) + "]";

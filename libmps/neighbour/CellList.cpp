@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "neighbour/CellList.hpp"
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "core/Parallel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mps
+{
+namespace
+{
+//- Beyond this many cells the particle cloud has exploded; stop rather than exhaust memory.
+constexpr double maximumCells = 2.0e8;
+} // namespace
+
+std::array<int, 3> CellList::cellCoordinates(const Vector& x) const
+{
+    std::array<int, 3> c{0, 0, 0};
+    for (int d = 0; d < dimension_; ++d)
+    {
+        const int index = static_cast<int>((x[d] - origin_[d]) / cellSize_);
+        c[d] = std::clamp(index, 0, size_[d] - 1);
+    }
+    return c;
+}
+
+void CellList::build(const std::vector<Vector>& x, Scalar cellSize, int dimension)
+{
+    dimension_ = dimension;
+    cellSize_ = cellSize;
+    const std::size_t n = x.size();
+    Vector low = Vector::Constant(0), high = Vector::Constant(0);
+    if (n > 0)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            low[d] = -parallelMax(n, [&](std::size_t i) { return -x[i][d]; });
+            high[d] = parallelMax(n, [&](std::size_t i) { return x[i][d]; });
+        }
+    }
+    double cells = 1;
+    for (int d = 0; d < 3; ++d)
+    {
+        const double extent = d < dimension ? (high[d] - low[d]) / cellSize : 0.0;
+        if (!std::isfinite(extent) || extent * cells > maximumCells)
+        {
+            throw RunTimeFault(format("neighbour search: particle cloud spans %g x %g x %g m, "
+                                      "too large for cells of %g m (positions not finite, or "
+                                      "particles thrown far away)",
+                                      high[0] - low[0], high[1] - low[1], high[2] - low[2],
+                                      cellSize));
+        }
+        size_[d] = static_cast<int>(extent) + 1;
+        cells *= size_[d];
+    }
+    origin_ = low;
+
+    cellOf_.resize(n);
+    parallelFor(n, [&](std::size_t i)
+    {
+        const auto c = cellCoordinates(x[i]);
+        cellOf_[i] = static_cast<std::uint32_t>(cellIndex(c[0], c[1], c[2]));
+    });
+    // Stable counting sort of particle indices by cell.
+    cellStart_.assign(static_cast<std::size_t>(cells) + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        ++cellStart_[cellOf_[i] + 1];
+    }
+    for (std::size_t c = 1; c < cellStart_.size(); ++c)
+    {
+        cellStart_[c] += cellStart_[c - 1];
+    }
+    sorted_.resize(n);
+    fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        sorted_[fill_[cellOf_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+}
+void CellList::adoptCellOrder()
+{
+    for (std::size_t s = 0; s < sorted_.size(); ++s)
+    {
+        sorted_[s] = static_cast<std::uint32_t>(s);
+    }
+}
+} // namespace mps

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  Cell-linked list for the neighbour search: particles are binned into square (2D) or cubic
+//  (3D) cells of side cellSize >= the largest interaction radius, so every neighbour of a
+//  particle lies in its own or an adjacent cell. The binning is a stable counting sort; its
+//  order() also serves to reorder the particles by cell, which keeps neighbours close in memory.
+#include "core/Types.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace mps
+{
+class CellList
+{
+public:
+    //- Bins x into cells over the bounding box of x. Throws RunTimeFault when the box would
+    //  need an unreasonable number of cells (a particle thrown far away, or NaN positions).
+    void build(const std::vector<Vector>& x, Scalar cellSize, int dimension);
+
+    //- Particle indices sorted by cell (stable): a permutation of 0..n-1.
+    const std::vector<std::uint32_t>& order() const { return sorted_; }
+
+    //- Calls f(j) for every particle j in the cells around position xi (xi's own included).
+    template<class Function>
+    void forEachCandidate(const Vector& xi, Function&& f) const
+    {
+        const std::array<int, 3> c = cellCoordinates(xi);
+        const int kLow = dimension_ == 3 ? -1 : 0;
+        const int kHigh = dimension_ == 3 ? 1 : 0;
+        for (int dk = kLow; dk <= kHigh; ++dk)
+        {
+            const int k = c[2] + dk;
+            if (k < 0 || k >= size_[2])
+            {
+                continue;
+            }
+            for (int dj = -1; dj <= 1; ++dj)
+            {
+                const int j = c[1] + dj;
+                if (j < 0 || j >= size_[1])
+                {
+                    continue;
+                }
+                // The three cells along x are contiguous in the sorted array.
+                const int iLow = std::max(c[0] - 1, 0);
+                const int iHigh = std::min(c[0] + 1, size_[0] - 1);
+                const std::size_t first = cellStart_[cellIndex(iLow, j, k)];
+                const std::size_t last = cellStart_[cellIndex(iHigh, j, k) + 1];
+                for (std::size_t s = first; s < last; ++s)
+                {
+                    f(sorted_[s]);
+                }
+            }
+        }
+    }
+
+    //- After the particles were reordered by order(), particle k is the k-th in cell order.
+    void adoptCellOrder();
+
+    std::size_t cellCount() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
+
+private:
+    std::array<int, 3> cellCoordinates(const Vector& x) const;
+    std::size_t cellIndex(int i, int j, int k) const
+    {
+        return (static_cast<std::size_t>(k) * size_[1] + j) * size_[0] + i;
+    }
+
+    int dimension_ = 3;
+    Scalar cellSize_ = 1;
+    Vector origin_ = Vector::Zero();
+    std::array<int, 3> size_{1, 1, 1};
+    std::vector<std::uint32_t> cellOf_;
+    std::vector<std::uint32_t> cellStart_;
+    std::vector<std::uint32_t> sorted_;
+    std::vector<std::uint32_t> fill_; // scatter positions, kept to avoid per-step allocation
+};
+} // namespace mps

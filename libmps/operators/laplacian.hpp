@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  The MPS Laplacian (Koshizuka & Oka 1996; the part of Zhang & Wan 2011 section 2.1.3 lost in
+//  the OCR):
+//      <lap phi>_i = 2d / (lambda n0_lap) sum_j (phi_j - phi_i) w(|r_ij|),   re = re_lap.
+//  It is exact for quadratic fields on a perfect lattice, by the definition of lambda.
+#include "kernel/weight.hpp"
+#include "neighbour/NeighbourList.hpp"
+#include "operators/MpsParameters.hpp"
+
+#include <vector>
+
+namespace mps
+{
+template<class Field>
+auto laplacian(std::size_t i, const std::vector<Field>& phi, std::span<const Neighbour> nbs,
+               const MpsParameters& parameters)
+{
+    Field sum = phi[i] - phi[i]; // zero of the field's type (scalar or vector)
+    for (const Neighbour& nb : nbs)
+    {
+        sum += (phi[nb.j] - phi[i]) * weight(nb.r, parameters.reLaplacian);
+    }
+    return Field(parameters.laplacianFactor() * sum);
+}
+} // namespace mps

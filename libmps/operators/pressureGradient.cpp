@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "operators/pressureGradient.hpp"
+
+#include "core/Error.hpp"
+#include "kernel/weight.hpp"
+
+#include <algorithm>
+
+namespace mps
+{
+const std::vector<std::string>& gradientVariantNames()
+{
+    static const std::vector<std::string> names{"pMin", "symmetric"};
+    return names;
+}
+
+GradientVariant gradientVariant(const std::string& name)
+{
+    if (name == "symmetric")
+    {
+        return GradientVariant::symmetric;
+    }
+    if (name != "pMin")
+    {
+        throw Error("unknown gradient '" + name + "'");
+    }
+    return GradientVariant::pMin;
+}
+
+const char* name(GradientVariant variant)
+{
+    return variant == GradientVariant::pMin ? "pMin" : "symmetric";
+}
+
+Vector pressureGradient(std::size_t i, const Particles& particles,
+                        std::span<const Neighbour> neighbours, const MpsParameters& parameters,
+                        GradientVariant variant)
+{
+    const Scalar re = parameters.reGradient;
+    const std::vector<Scalar>& p = particles.pressure;
+    const auto carriesPressure = [&](std::uint32_t j)
+    { return particles.type[j] != ParticleType::dummy; };
+
+    // The pressure that pairs are measured from: Pmin_i (eq. 7) or -P_i (eq. 8).
+    Scalar reference = -p[i];
+    if (variant == GradientVariant::pMin)
+    {
+        reference = p[i];
+        for (const Neighbour& nb : neighbours)
+        {
+            if (nb.r < re && carriesPressure(nb.j))
+            {
+                reference = std::min(reference, p[nb.j]);
+            }
+        }
+    }
+    const Vector xi = particles.position[i];
+    Vector sum = Vector::Zero();
+    for (const Neighbour& nb : neighbours)
+    {
+        // Coincident pairs have no direction; the weight floor keeps w finite, skip r ~ 0.
+        if (nb.r >= re || !carriesPressure(nb.j) || nb.r < minimumDistanceRatio * re)
+        {
+            continue;
+        }
+        const Vector rij = particles.position[nb.j] - xi;
+        sum += (p[nb.j] - reference) * weight(nb.r, re) / (nb.r * nb.r) * rij;
+    }
+    return parameters.dimension / parameters.reference.n0Gradient * sum;
+}
+} // namespace mps

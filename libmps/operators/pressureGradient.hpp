@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  MPS pressure gradient, two variants chosen by `gradient` in system/mpsSchemes:
+//    pMin      Zhang & Wan 2011 eq. (7) (Koshizuka & Oka 1996):
+//              <grad P>_i = d/n0 sum_j (P_j - Pmin_i) r_ij w / |r_ij|^2,
+//              Pmin_i = min(P_i, min_j P_j): every pair repels, which is stable.
+//    symmetric Zhang & Wan 2011 eq. (8): (P_j + P_i) in place of (P_j - Pmin_i); the pair
+//              force is antisymmetric, so momentum is conserved.
+//  Both use re = re_grad and n0 at re_grad, and sum over fluid and wall particles (dummy
+//  particles carry no pressure).
+//
+//  Example (system/mpsSchemes)
+//      gradient: pMin        # pMin | symmetric
+#include "neighbour/NeighbourList.hpp"
+#include "operators/MpsParameters.hpp"
+#include "particles/Particles.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mps
+{
+enum class GradientVariant
+{
+    pMin,
+    symmetric
+};
+
+const std::vector<std::string>& gradientVariantNames();
+GradientVariant gradientVariant(const std::string& name);
+const char* name(GradientVariant variant);
+
+//- <grad P>_i of one particle.
+Vector pressureGradient(std::size_t i, const Particles& particles,
+                        std::span<const Neighbour> neighbours, const MpsParameters& parameters,
+                        GradientVariant variant);
+} // namespace mps

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//- Preconditioned conjugate gradients from Eigen on the full (upper and lower) row-major matrix,
+//  whose matrix-vector product Eigen runs in parallel with OpenMP.
+#include "core/Log.hpp"
+#include "pressure/PressureSolver.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+
+namespace mps
+{
+namespace
+{
+template<class Preconditioner>
+class ConjugateGradientSolver : public PressureSolver
+{
+public:
+    ConjugateGradientSolver(std::string name, double tolerance, int maxIter)
+        : name_(std::move(name)), tolerance_(tolerance), maxIter_(maxIter)
+    {
+    }
+
+    SolverReport solve(const SparseMatrix& A, const Eigen::VectorXd& b,
+                       Eigen::VectorXd& x) override
+    {
+        if (A.rows() == 0)
+        {
+            return {};
+        }
+        solver_.setTolerance(tolerance_);
+        solver_.setMaxIterations(maxIter_);
+        solver_.compute(A);
+        x = solver_.solveWithGuess(b, x);
+        return {static_cast<int>(solver_.iterations()), solver_.error(),
+                solver_.info() == Eigen::Success};
+    }
+
+    std::string description() const override
+    {
+        return format("PCG (%s preconditioner, tolerance %g, maxIter %d)", name_.c_str(),
+                      tolerance_, maxIter_);
+    }
+
+private:
+    std::string name_;
+    double tolerance_;
+    int maxIter_;
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner> solver_;
+};
+
+const std::vector<std::string>& preconditionerNames()
+{
+    static const std::vector<std::string> names{"diagonal", "incompleteCholesky", "none"};
+    return names;
+}
+} // namespace
+
+std::unique_ptr<PressureSolver> makeConjugateGradientSolver(const Dictionary& dict)
+{
+    const std::string preconditioner =
+        dict.getWordOrDefault("preconditioner", "diagonal", preconditionerNames());
+    const double tolerance = dict.getOrDefault<double>("tolerance", 1.0e-8, openInterval(0, 1));
+    const int maxIter = dict.getOrDefault<int>("maxIter", 1000, positiveInteger());
+    if (preconditioner == "incompleteCholesky")
+    {
+        using IC = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>;
+        return std::make_unique<ConjugateGradientSolver<IC>>(preconditioner, tolerance, maxIter);
+    }
+    if (preconditioner == "none")
+    {
+        return std::make_unique<ConjugateGradientSolver<Eigen::IdentityPreconditioner>>(
+            preconditioner, tolerance, maxIter);
+    }
+    return std::make_unique<ConjugateGradientSolver<Eigen::DiagonalPreconditioner<double>>>(
+        preconditioner, tolerance, maxIter);
+}
+} // namespace mps

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  The pressure Poisson equation of MPS (SPEC section 3, step 4; Koshizuka & Oka 1996),
+//      <lap P^{n+1}>_i = source_i,
+//  written as A P = b with A = -<lap>: for each unknown i (a fluid or first-layer wall particle
+//  that is not on the free surface)
+//      A_ii = c sum_j w_ij over fluid and wall neighbours j,   A_ij = -c w_ij for unknown j,
+//  with c = 2d/(lambda n0_lap) and w at re_lap. Free-surface neighbours carry P = 0 (Dirichlet)
+//  and so appear on the diagonal only; dummy particles take no part. A is symmetric, and
+//  positive definite when every connected group of unknowns touches a Dirichlet particle
+//  (see groundIsolatedGroups). The matrix is assembled in parallel straight into compressed
+//  rows, with a pattern rebuilt every step because particles move.
+#include "neighbour/NeighbourList.hpp"
+#include "operators/MpsParameters.hpp"
+#include "particles/Particles.hpp"
+
+#include <Eigen/SparseCore>
+
+#include <cstdint>
+#include <vector>
+
+namespace mps
+{
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+class PressurePoissonSystem
+{
+public:
+    //- Numbers the unknowns: particles with isUnknown[i] != 0.
+    void setUnknowns(const std::vector<char>& isUnknown);
+
+    //- Assembles A and b; source[i] is the right-hand side of particle i (only unknowns used).
+    void assemble(const Particles& particles, const NeighbourList& neighbours,
+                  const std::vector<Scalar>& source, const MpsParameters& parameters);
+
+    const SparseMatrix& matrix() const { return matrix_; }
+    const Eigen::VectorXd& rhs() const { return rhs_; }
+    std::size_t unknownCount() const { return particleOf_.size(); }
+
+    //- Unknown index of particle i, or -1.
+    std::int32_t unknownOf(std::size_t i) const { return unknownOf_[i]; }
+    std::size_t particleOf(std::size_t k) const { return particleOf_[k]; }
+
+    //- Pressures of the unknowns gathered from / scattered to the particles.
+    void gather(const std::vector<Scalar>& pressure, Eigen::VectorXd& x) const;
+    void scatter(const Eigen::VectorXd& x, std::vector<Scalar>& pressure) const;
+
+private:
+    std::vector<std::int32_t> unknownOf_;
+    std::vector<std::uint32_t> particleOf_;
+    SparseMatrix matrix_;
+    Eigen::VectorXd rhs_;
+};
+} // namespace mps

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  Linear solvers for the pressure Poisson system, chosen by `solver` in system/mpsSolution:
+//    PCG      preconditioned conjugate gradients (Eigen), warm-started from the last
+//             pressure; preconditioner diagonal (Jacobi) | incompleteCholesky | none
+//    cholmod  sparse Cholesky (SuiteSparse CHOLMOD), a direct solve: exact to round-off,
+//             for checking the iterative solver or for small cases
+//
+//  Example (system/mpsSolution)
+//      pressure:
+//          solver: PCG
+//          preconditioner: diagonal
+//          tolerance: 1.0e-8     # relative residual |b - A x| / |b|
+//          maxIter: 1000
+#include "dictionary/Dictionary.hpp"
+#include "pressure/PressurePoissonSystem.hpp"
+
+#include <memory>
+#include <string>
+
+namespace mps
+{
+struct SolverReport
+{
+    int iterations = 0;
+    double residual = 0; // relative
+    bool converged = true;
+};
+
+class PressureSolver
+{
+public:
+    virtual ~PressureSolver() = default;
+    //- x holds the initial guess on entry and the solution on exit.
+    virtual SolverReport solve(const SparseMatrix& A, const Eigen::VectorXd& b,
+                               Eigen::VectorXd& x) = 0;
+    virtual std::string description() const = 0;
+};
+
+const std::vector<std::string>& pressureSolverNames();
+
+//- The solver described by dict (the `pressure` sub-dictionary of system/mpsSolution).
+std::unique_ptr<PressureSolver> makePressureSolver(const Dictionary& dict);
+
+std::unique_ptr<PressureSolver> makeConjugateGradientSolver(const Dictionary& dict);
+std::unique_ptr<PressureSolver> makeCholmodSolver(const Dictionary& dict);
+} // namespace mps

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "scheme/SchemeSettings.hpp"
+
+#include "boundary/surfaceDetection.hpp"
+#include "core/Log.hpp"
+#include "pressure/pressurePoissonSource.hpp"
+
+namespace mps
+{
+SchemeSettings SchemeSettings::read(const Dictionary& dict)
+{
+    SchemeSettings s;
+    // A radius below 1 l0 would see no lattice neighbour; above 10 l0 nobody means it.
+    const Check<double> radius = openInterval(1.0, 10.0);
+    const Dictionary radii = dict.subDict("radius");
+    s.radiusNumberDensity = radii.get<double>("numberDensity", radius);
+    s.radiusGradient = radii.getOrDefault<double>("gradient", s.radiusNumberDensity, radius);
+    s.radiusLaplacian = radii.get<double>("laplacian", radius);
+    s.gradient = gradientVariant(dict.getWord("gradient", gradientVariantNames()));
+    s.sourceTerm = dict.getWordOrDefault("sourceTerm", "numberDensity", sourceTermNames());
+    if (s.sourceTerm == "mixed")
+    {
+        s.mixedGamma = dict.getOrDefault<double>("mixedGamma", 0.01, openInterval(0, 1));
+    }
+    s.sourceRelaxation = dict.getOrDefault<double>(
+        "sourceRelaxation", 1.0,
+        Check<double>{[](const double& a) { return a > 0 && a <= 1; }, "a number in (0, 1]"});
+    const Dictionary surface = dict.subDict("surfaceDetection");
+    s.surfaceDetection = surface.getWord("type", surfaceDetectionNames());
+    s.beta = surface.get<double>("beta", openInterval(0, 1));
+    s.xmpsEpsilon = dict.getOrDefault<double>(
+        "xmpsEpsilon", 0.0, Check<double>{[](const double& e) { return e >= 0 && e < 1; },
+                                          "a number in [0, 1)"});
+    s.clipNegativePressure =
+        dict.getWordOrDefault("negativePressure", "keep", {"keep", "clip"}) == "clip";
+    if (const auto collision = dict.optionalSubDict("collision"))
+    {
+        s.collision.enabled = true;
+        s.collision.distance = collision->get<double>("distance", openInterval(0, 1));
+        s.collision.restitution = collision->get<double>(
+            "restitution",
+            Check<double>{[](const double& e) { return e >= 0 && e <= 1; }, "a number in [0, 1]"});
+    }
+    return s;
+}
+
+std::string SchemeSettings::summary() const
+{
+    std::string text;
+    text += format("    radius            re_n %.3g, re_grad %.3g, re_lap %.3g (x l0)\n",
+                   radiusNumberDensity, radiusGradient, radiusLaplacian);
+    text += format("    gradient          %s\n", name(gradient));
+    text += format("    sourceTerm        %s", sourceTerm.c_str());
+    text += sourceTerm == "mixed" ? format(", gamma %.3g", mixedGamma) : std::string();
+    text += format(", relaxation %.3g\n", sourceRelaxation);
+    text += format("    surfaceDetection  %s, beta %.3g\n", surfaceDetection.c_str(), beta);
+    text += xmpsEpsilon > 0 ? format("    velocity          XMPS, epsilon %.3g\n", xmpsEpsilon)
+                            : std::string("    velocity          MPS (no XMPS smoothing)\n");
+    text += format("    negativePressure  %s\n", clipNegativePressure ? "clip" : "keep");
+    text += collision.enabled ? format("    collision         distance %.3g l0, restitution %.3g\n",
+                                       collision.distance, collision.restitution)
+                              : std::string("    collision         off\n");
+    return text;
+}
+} // namespace mps

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  The choices of system/mpsSchemes, read and checked in one place.
+//
+//  Example (system/mpsSchemes)
+//      radius:                  # interaction radii re in units of the spacing l0
+//          numberDensity: 2.1   # re_n: number density and free surface
+//          gradient: 2.1        # re_grad
+//          laplacian: 4.0       # re_lap: viscosity and pressure Poisson equation
+//      gradient: pMin           # pMin (eq. 7) | symmetric (eq. 8)
+//      sourceTerm: numberDensity
+//      surfaceDetection:
+//          type: numberDensity
+//          beta: 0.97
+//      xmpsEpsilon: 0.01        # XMPS velocity smoothing, eqs. (26)-(28); 0 = plain MPS
+//      negativePressure: keep   # keep | clip (set P < 0 to 0 before the gradient)
+#include "boundary/collision.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "operators/pressureGradient.hpp"
+
+#include <string>
+
+namespace mps
+{
+struct SchemeSettings
+{
+    Scalar radiusNumberDensity = 2.1; // in l0
+    Scalar radiusGradient = 2.1;
+    Scalar radiusLaplacian = 4.0;
+    GradientVariant gradient = GradientVariant::pMin;
+    std::string sourceTerm = "numberDensity";
+    Scalar sourceRelaxation = 1; // scales the source term
+    Scalar mixedGamma = 0.01;    // density-error weight of the mixed source term
+    std::string surfaceDetection = "numberDensity";
+    Scalar beta = 0.97;
+    Scalar xmpsEpsilon = 0;
+    bool clipNegativePressure = false;
+    CollisionSettings collision;
+
+    static SchemeSettings read(const Dictionary& dict);
+    //- One line per choice, for the solver's header.
+    std::string summary() const;
+};
+} // namespace mps

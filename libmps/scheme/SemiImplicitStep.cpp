@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "scheme/SemiImplicitStep.hpp"
+
+#include "boundary/collision.hpp"
+#include "core/Parallel.hpp"
+#include "operators/numberDensity.hpp"
+
+#include <chrono>
+
+namespace mps
+{
+namespace
+{
+double seconds()
+{
+    using clock = std::chrono::steady_clock;
+    return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+}
+
+//- Adds the wall time since start to phase and restarts the clock.
+void lap(double& phase, double& start)
+{
+    const double now = seconds();
+    phase += now - start;
+    start = now;
+}
+} // namespace
+
+SemiImplicitStep::SemiImplicitStep(MpsParameters parameters, SchemeSettings schemes,
+                                   std::unique_ptr<PressureSolver> solver)
+    : parameters_(std::move(parameters)), schemes_(std::move(schemes)), solver_(std::move(solver))
+{
+}
+
+StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes& times)
+{
+    double start = seconds();
+    sortByCell(particles);
+    findNeighbours(particles, isFluid_);
+    lap(times.neighbours, start);
+
+    predict(particles, dt); // step 1
+    lap(times.explicitPart, start);
+
+    cells_.build(particles.position, parameters_.largestRadius(), parameters_.dimension);
+    findNeighbours(particles, isFluidOrWall_);
+    if (schemes_.collision.enabled)
+    {
+        collide(particles, neighbours_, schemes_.collision, parameters_.l0, dt, velocityWork_);
+        neighbours_.updateDistances(particles.position);
+    }
+    lap(times.neighbours, start);
+
+    numberDensity(neighbours_, parameters_.reNumberDensity, isFluidOrWall_,
+                  particles.numberDensity); // step 2
+    StepReport report = solvePressure(particles, dt, times); // steps 3 and 4
+    start = seconds();
+
+    correct(particles, dt); // step 5
+    report.maxFluidSpeed = parallelMax(particles.size(), [&](std::size_t i)
+    { return isFluid_[i] ? particles.velocity[i].norm() : 0.0; });
+    lap(times.correction, start);
+    return report;
+}
+
+void SemiImplicitStep::sortByCell(Particles& particles)
+{
+    cells_.build(particles.position, parameters_.largestRadius(), parameters_.dimension);
+    const auto& order = cells_.order();
+    particles.permute(std::vector<std::size_t>(order.begin(), order.end()));
+    cells_.adoptCellOrder();
+
+    const std::size_t n = particles.size();
+    isFluid_.resize(n);
+    isFluidOrWall_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        isFluid_[i] = particles.type[i] == ParticleType::fluid;
+        isFluidOrWall_[i] = particles.type[i] != ParticleType::dummy;
+    }
+}
+
+void SemiImplicitStep::findNeighbours(const Particles& particles, const std::vector<char>& rows)
+{
+    neighbours_.build(particles.position, cells_, parameters_.largestRadius(), rows);
+}
+
+void SemiImplicitStep::updateNumberDensity(Particles& particles)
+{
+    sortByCell(particles);
+    findNeighbours(particles, isFluidOrWall_);
+    numberDensity(neighbours_, parameters_.reNumberDensity, isFluidOrWall_,
+                  particles.numberDensity);
+}
+} // namespace mps

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  One semi-implicit MPS time step (SPEC section 3; Zhang & Wan 2011 section 2.2):
+//    1. predict      u* = u^n + dt (nu lap u^n + g),  r* = r^n + dt u*        (fluid only)
+//    2. number density n* at r*
+//    3. free surface  n* < beta n0  ->  P = 0
+//    4. pressure      A P^{n+1} = b, A = -<lap>, b from the source term
+//    5. correct       u^{n+1} = u* - dt/rho <grad P^{n+1}>  (+ XMPS smoothing, eqs. 26-28)
+//                     r^{n+1} = r^n + dt u^{n+1}
+//  Wall and dummy particles stay fixed with zero velocity (no-slip in the viscous term).
+//  Particles are reordered by neighbour cell at the start of each step.
+#include "neighbour/CellList.hpp"
+#include "neighbour/NeighbourList.hpp"
+#include "operators/MpsParameters.hpp"
+#include "particles/Particles.hpp"
+#include "pressure/PressurePoissonSystem.hpp"
+#include "pressure/PressureSolver.hpp"
+#include "scheme/SchemeSettings.hpp"
+
+#include <memory>
+
+namespace mps
+{
+//- Wall-clock seconds spent per phase, accumulated over steps.
+struct PhaseTimes
+{
+    double neighbours = 0;
+    double explicitPart = 0;
+    double assembly = 0;
+    double solve = 0;
+    double correction = 0;
+    double output = 0;
+    double total() const
+    {
+        return neighbours + explicitPart + assembly + solve + correction + output;
+    }
+};
+
+struct StepReport
+{
+    SolverReport solver;
+    std::size_t unknowns = 0;
+    std::size_t surfaceParticles = 0;
+    std::size_t groundedGroups = 0;
+    Scalar maxFluidSpeed = 0; // after the step
+};
+
+class SemiImplicitStep
+{
+public:
+    SemiImplicitStep(MpsParameters parameters, SchemeSettings schemes,
+                     std::unique_ptr<PressureSolver> solver);
+
+    StepReport advance(Particles& particles, Scalar dt, PhaseTimes& times);
+
+    //- Number density of every fluid and wall particle at the current positions (for the first
+    //  output and for restarts).
+    void updateNumberDensity(Particles& particles);
+
+    const MpsParameters& parameters() const { return parameters_; }
+    const SchemeSettings& schemes() const { return schemes_; }
+    const PressureSolver& solver() const { return *solver_; }
+
+private:
+    void sortByCell(Particles& particles);
+    void findNeighbours(const Particles& particles, const std::vector<char>& rows);
+    void predict(Particles& particles, Scalar dt);
+    std::size_t detectSurface(const Particles& particles);
+    StepReport solvePressure(Particles& particles, Scalar dt, PhaseTimes& times);
+    void correct(Particles& particles, Scalar dt);
+    void smoothVelocity(Particles& particles); // XMPS
+
+    MpsParameters parameters_;
+    SchemeSettings schemes_;
+    std::unique_ptr<PressureSolver> solver_;
+
+    CellList cells_;
+    NeighbourList neighbours_;
+    PressurePoissonSystem system_;
+    // Work arrays, sized once and reused every step.
+    std::vector<char> isFluid_;
+    std::vector<char> isFluidOrWall_;
+    std::vector<char> isSurface_;
+    std::vector<char> isUnknown_;
+    std::vector<Scalar> source_;
+    std::vector<Vector> positionOld_;
+    std::vector<Vector> velocityWork_;
+    Eigen::VectorXd pressureUnknowns_;
+};
+} // namespace mps

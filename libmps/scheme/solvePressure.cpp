@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//- Steps 3 and 4: free surface, then the pressure Poisson equation for the fluid and first-layer
+//  wall particles inside the fluid, warm-started from the pressure of the last step.
+#include "boundary/surfaceDetection.hpp"
+#include "core/Parallel.hpp"
+#include "operators/divergence.hpp"
+#include "pressure/groundIsolatedGroups.hpp"
+#include "pressure/pressurePoissonSource.hpp"
+#include "scheme/SemiImplicitStep.hpp"
+
+#include <chrono>
+
+namespace mps
+{
+namespace
+{
+double now()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+} // namespace
+
+std::size_t SemiImplicitStep::detectSurface(const Particles& particles)
+{
+    return mps::detectSurface(particles.numberDensity, schemes_.beta, parameters_.reference.n0,
+                              isFluidOrWall_, isSurface_);
+}
+
+StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, PhaseTimes& times)
+{
+    double start = now();
+    const std::size_t n = particles.size();
+    StepReport report;
+    report.surfaceParticles = detectSurface(particles);
+
+    isUnknown_.resize(n);
+    source_.resize(n);
+    const bool mixed = schemes_.sourceTerm == "mixed";
+    parallelFor(n, [&](std::size_t i)
+    {
+        isUnknown_[i] = isFluidOrWall_[i] && !isSurface_[i];
+        if (!isUnknown_[i])
+        {
+            return;
+        }
+        const Scalar n = particles.numberDensity[i];
+        const Scalar n0 = parameters_.reference.n0;
+        const Scalar b =
+            mixed ? mixedPressurePoissonSource(divergence(i, particles.position, particles.velocity,
+                                                          neighbours_[i], parameters_),
+                                               n, n0, parameters_.rho, dt, schemes_.mixedGamma)
+                  : pressurePoissonSource(n, n0, parameters_.rho, dt);
+        source_[i] = schemes_.sourceRelaxation * b;
+    });
+    report.groundedGroups =
+        groundIsolatedGroups(particles, neighbours_, parameters_.reLaplacian, isUnknown_);
+    system_.setUnknowns(isUnknown_);
+    system_.assemble(particles, neighbours_, source_, parameters_);
+    report.unknowns = system_.unknownCount();
+    system_.gather(particles.pressure, pressureUnknowns_);
+    times.assembly += now() - start;
+
+    start = now();
+    report.solver = solver_->solve(system_.matrix(), system_.rhs(), pressureUnknowns_);
+    // Dirichlet and dummy particles: P = 0; unknowns: the solution.
+    std::fill(particles.pressure.begin(), particles.pressure.end(), 0.0);
+    system_.scatter(pressureUnknowns_, particles.pressure);
+    if (schemes_.clipNegativePressure)
+    {
+        parallelFor(n, [&](std::size_t i)
+                    { particles.pressure[i] = std::max(particles.pressure[i], 0.0); });
+    }
+    times.solve += now() - start;
+    return report;
+}
+} // namespace mps

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "simulation/Simulation.hpp"
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "core/Parallel.hpp"
+#include "io/ParticleFile.hpp"
+#include "simulation/readParameters.hpp"
+
+#include <chrono>
+
+namespace mps
+{
+namespace
+{
+double wallClock()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+} // namespace
+
+Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxSteps)
+    : case_(caseFolder), maxSteps_(maxSteps)
+{
+    const Dictionary controlDict = Dictionary::fromFile(case_.system("controlDict"));
+    controlDict.found("application");
+    if (controlDict.found("threads"))
+    {
+        setThreadCount(controlDict.get<int>("threads", positiveInteger()));
+    }
+    progressInterval_ = controlDict.getOrDefault<double>("progressInterval", 1.0, nonNegative());
+    const std::string startFrom =
+        controlDict.getWordOrDefault("startFrom", "startTime", {"startTime", "latestTime"});
+    startTime_ = controlDict.getOrDefault<double>("startTime", 0.0, nonNegative());
+    if (startFrom == "latestTime")
+    {
+        startTime_ = case_.latestTime().value_or(startTime_);
+    }
+    time_ = std::make_unique<TimeControl>(controlDict, startTime_);
+    controlDict.checkUnknownKeys();
+
+    ParticleState state = readParticles(case_.particleFile(startTime_));
+    particles_ = std::move(state.particles);
+    step_ = makeSemiImplicitStep(case_, particles_.dimension);
+    sampler_ = std::make_unique<Sampler>(case_, startTime_);
+    step_->updateNumberDensity(particles_);
+    lastWrittenTime_ = startTime_;
+    wallStart_ = wallClock();
+}
+
+bool Simulation::running() const
+{
+    return time_->running() && (!maxSteps_ || stepsRun_ < *maxSteps_);
+}
+
+void Simulation::advance()
+{
+    lastDeltaT_ = time_->nextDeltaT(lastReport_.maxFluidSpeed, step_->parameters().l0);
+    lastReport_ = step_->advance(particles_, lastDeltaT_, phaseTimes_);
+    time_->advance(lastDeltaT_);
+    ++stepsRun_;
+    iterationsTotal_ += lastReport_.solver.iterations;
+    if (!lastReport_.solver.converged)
+    {
+        ++unconvergedSolves_;
+    }
+}
+
+void Simulation::sample()
+{
+    if (sampler_->active())
+    {
+        const double start = wallClock();
+        sampler_->sample(particles_, time_->time(), step_->parameters().l0);
+        phaseTimes_.output += wallClock() - start;
+    }
+}
+
+void Simulation::writeIfWriteTime()
+{
+    if (time_->writeTime())
+    {
+        write();
+    }
+}
+
+void Simulation::write()
+{
+    if (time_->time() == lastWrittenTime_)
+    {
+        return;
+    }
+    const double start = wallClock();
+    writeParticles(case_.particleFile(time_->time()), particles_, time_->time());
+    case_.writePvdIndex();
+    lastWrittenTime_ = time_->time();
+    phaseTimes_.output += wallClock() - start;
+}
+} // namespace mps

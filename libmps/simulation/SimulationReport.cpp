@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//- What mpsFoam prints: the header before the time loop, the progress lines, the summary.
+#include "core/Log.hpp"
+#include "core/Parallel.hpp"
+#include "simulation/Simulation.hpp"
+
+#include <chrono>
+
+namespace mps
+{
+namespace
+{
+double wallClock()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+std::string clockText(double seconds)
+{
+    const long s = static_cast<long>(seconds + 0.5);
+    return format("%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+}
+} // namespace
+
+std::string Simulation::header() const
+{
+    const auto counts = particles_.countByType();
+    const MpsParameters& p = step_->parameters();
+    std::string text;
+    text += format("Case        %s\n", case_.root().c_str());
+    text += format("Particles   %zu (fluid %zu, wall %zu, dummy %zu), %dD\n", particles_.size(),
+                   counts[0], counts[1], counts[2], p.dimension);
+    text += format("Spacing     l0 = %g m\n", p.l0);
+    text += format("Reference   n0 = %.6g, n0 (gradient) = %.6g, n0 (Laplacian) = %.6g, "
+                   "lambda = %.6g l0^2\n",
+                   p.reference.n0, p.reference.n0Gradient, p.reference.n0Laplacian,
+                   p.reference.lambda / (p.l0 * p.l0));
+    text += format("Fluid       rho = %g kg/m^3, nu = %g m^2/s, g = (%g %g %g) m/s^2\n", p.rho,
+                   p.nu, p.g[0], p.g[1], p.g[2]);
+    text += "Schemes\n" + step_->schemes().summary();
+    text += "Pressure    " + step_->solver().description() + "\n";
+    if (time_->maxCo())
+    {
+        text += format("Time        %g to %g s, adaptive dt: maxCo %g, deltaT <= %g s, "
+                       "write every %g s\n",
+                       time_->time(), time_->endTime(), *time_->maxCo(), time_->deltaT(),
+                       time_->writeInterval());
+    }
+    else
+    {
+        text += format("Time        %g to %g s, fixed dt %g s, write every %g s\n",
+                       time_->time(), time_->endTime(), time_->deltaT(), time_->writeInterval());
+    }
+    text += format("Threads     %d\n", threadCount());
+    return text;
+}
+
+std::string Simulation::progressLine(bool force)
+{
+    const double now = wallClock();
+    if (!force && now - lastProgress_ < progressInterval_)
+    {
+        return {};
+    }
+    lastProgress_ = now;
+    const double elapsed = now - wallStart_;
+    const double done = time_->time() - startTime_;
+    const double eta = done > 0 ? elapsed * (time_->endTime() - time_->time()) / done : 0.0;
+    const double courant = lastReport_.maxFluidSpeed * lastDeltaT_ / step_->parameters().l0;
+    return format("Step %7ld  Time = %.5f s  dt = %.3e  Co = %.3f  PPE iters = %4d  "
+                  "residual = %.2e  surface = %6zu  Clock = %s  ETA = %s\n",
+                  time_->step(), time_->time(), lastDeltaT_, courant,
+                  lastReport_.solver.iterations, lastReport_.solver.residual,
+                  lastReport_.surfaceParticles, clockText(elapsed).c_str(),
+                  clockText(eta).c_str());
+}
+
+std::string Simulation::summary() const
+{
+    const double wall = wallClock() - wallStart_;
+    const double simulated = time_->time() - startTime_;
+    const PhaseTimes& t = phaseTimes_;
+    const double total = std::max(t.total(), 1e-12);
+    std::string text;
+    text += format("Steps       %ld (time %g to %g s)\n", stepsRun_, startTime_, time_->time());
+    text += format("Wall time   %.2f s (%.1f wall s per simulated s)\n", wall,
+                   simulated > 0 ? wall / simulated : 0.0);
+    text += format("Throughput  %.3g particle-steps/s (%zu particles)\n",
+                   wall > 0 ? double(particles_.size()) * stepsRun_ / wall : 0.0,
+                   particles_.size());
+    text += format("PPE         %.1f iterations per step, %ld solves not converged\n",
+                   stepsRun_ > 0 ? iterationsTotal_ / stepsRun_ : 0.0, unconvergedSolves_);
+    text += format("Phases      neighbours %.1f%%  explicit %.1f%%  PPE assembly %.1f%%  "
+                   "PPE solve %.1f%%  correction %.1f%%  output %.1f%%\n",
+                   100 * t.neighbours / total, 100 * t.explicitPart / total,
+                   100 * t.assembly / total, 100 * t.solve / total, 100 * t.correction / total,
+                   100 * t.output / total);
+    return text;
+}
+} // namespace mps
