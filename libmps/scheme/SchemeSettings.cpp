@@ -18,10 +18,8 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     s.radiusLaplacian = radii.get<double>("laplacian", radius);
     s.gradient = gradientVariant(dict.getWord("gradient", gradientVariantNames()));
     s.sourceTerm = dict.getWordOrDefault("sourceTerm", "numberDensity", sourceTermNames());
-    if (s.sourceTerm == "mixed")
-    {
-        s.mixedGamma = dict.getOrDefault<double>("mixedGamma", 0.01, openInterval(0, 1));
-    }
+    // Read whatever the source term, so switching sourceTerm needs no other edit.
+    s.mixedGamma = dict.getOrDefault<double>("mixedGamma", 0.01, openInterval(0, 1));
     s.sourceRelaxation = dict.getOrDefault<double>(
         "sourceRelaxation", 1.0,
         Check<double>{[](const double& a) { return a > 0 && a <= 1; }, "a number in (0, 1]"});
