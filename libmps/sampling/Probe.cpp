@@ -1,24 +1,72 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sampling/Probe.hpp"
 
+#include <functional>
+#include <map>
+
 namespace mps
 {
 std::unique_ptr<Probe> makeSurgeFront(const std::string& name, const Dictionary& dict);
 std::unique_ptr<Probe> makeColumnHeight(const std::string& name, const Dictionary& dict);
+std::unique_ptr<Probe> makeWaterHeight(const std::string& name, const Dictionary& dict);
+std::unique_ptr<Probe> makePointPressure(const std::string& name, const Dictionary& dict);
+std::unique_ptr<Probe> makeWallForce(const std::string& name, const Dictionary& dict);
+std::unique_ptr<Probe> makeEnergy(const std::string& name, const Dictionary& dict,
+                                  const ProbeContext& context);
+
+namespace
+{
+using Factory =
+    std::function<std::unique_ptr<Probe>(const std::string&, const Dictionary&,
+                                         const ProbeContext&)>;
+
+//- name -> factory; the one place a new probe type is added.
+const std::map<std::string, Factory>& factories()
+{
+    const auto plain = [](auto make)
+    {
+        return [make](const std::string& name, const Dictionary& dict, const ProbeContext&)
+        { return make(name, dict); };
+    };
+    static const std::map<std::string, Factory> table{
+        {"surgeFront", plain(makeSurgeFront)},
+        {"columnHeight", plain(makeColumnHeight)},
+        {"waterHeight", plain(makeWaterHeight)},
+        {"pressure", plain(makePointPressure)},
+        {"force", plain(makeWallForce)},
+        {"energy", makeEnergy},
+    };
+    return table;
+}
+} // namespace
 
 const std::vector<std::string>& probeTypeNames()
 {
-    static const std::vector<std::string> names{"surgeFront", "columnHeight"};
+    static const std::vector<std::string> names{"surgeFront", "columnHeight", "waterHeight",
+                                                "pressure",   "force",        "energy"};
     return names;
 }
 
-std::unique_ptr<Probe> makeProbe(const std::string& name, const Dictionary& dict)
+std::unique_ptr<Probe> makeProbe(const std::string& name, const Dictionary& dict,
+                                 const ProbeContext& context)
 {
     const std::string type = dict.getWord("type", probeTypeNames());
-    if (type == "columnHeight")
+    return factories().at(type)(name, dict, context);
+}
+
+NamedPoints readNamedPoints(const Dictionary& dict, const std::string& key)
+{
+    const Dictionary points = dict.subDict(key);
+    NamedPoints result;
+    for (const std::string& name : points.keys())
     {
-        return makeColumnHeight(name, dict);
+        result.names.push_back(name);
+        result.points.push_back(points.get<Vector>(name));
     }
-    return makeSurgeFront(name, dict);
+    if (result.names.empty())
+    {
+        dict.error(key, "expected at least one named point, e.g. {P1: [0, 0, 0]}");
+    }
+    return result;
 }
 } // namespace mps

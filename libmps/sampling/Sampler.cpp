@@ -4,51 +4,93 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 
-#include <filesystem>
-
 namespace mps
 {
-Sampler::Sampler(const CaseFolder& caseFolder, double startTime)
+ProbeContext readProbeContext(const CaseFolder& caseFolder)
+{
+    ProbeContext context;
+    if (std::filesystem::exists(caseFolder.constant("transportProperties")))
+    {
+        const auto transport = Dictionary::fromFile(caseFolder.constant("transportProperties"));
+        context.rho = transport.get<double>("rho", positive());
+    }
+    if (std::filesystem::exists(caseFolder.constant("g")))
+    {
+        context.g = Dictionary::fromFile(caseFolder.constant("g")).get<Vector>("g");
+    }
+    return context;
+}
+
+Sampler::Sampler(const CaseFolder& caseFolder, double startTime, SamplerOptions options)
+    : options_(options)
 {
     const auto file = caseFolder.system("sampleDict");
     if (!std::filesystem::exists(file))
     {
         return;
     }
+    const ProbeContext context = readProbeContext(caseFolder);
     const Dictionary dict = Dictionary::fromFile(file);
     const Dictionary sets = dict.subDict("sets");
     for (const std::string& name : sets.keys())
     {
-        ProbeFile entry{makeProbe(name, sets.subDict(name)), {}};
+        const Dictionary set = sets.subDict(name);
+        ProbeFile entry{makeProbe(name, set, context),
+                        TimeFilter(set.getOrDefault<double>("timeFilter", 0.0, nonNegative())),
+                        {},
+                        {}};
         const auto folder = caseFolder.root() / "postProcessing" / name / timeName(startTime);
-        std::filesystem::create_directories(folder);
-        const auto csv = folder / (name + ".csv");
-        entry.csv.open(csv, std::ios::trunc);
+        entry.path = folder / (name + ".csv");
+        probes_.push_back(std::move(entry));
+    }
+    dict.checkUnknownKeys();
+    //- Files are opened only once every set is known to be valid: a typo leaves no empty CSV.
+    for (auto& entry : probes_)
+    {
+        if (!options_.overwrite && std::filesystem::exists(entry.path))
+        {
+            throw Error(entry.path.string() + " exists (written in-run by mpsFoam?): "
+                        "use -overwrite to replace it");
+        }
+        std::filesystem::create_directories(entry.path.parent_path());
+        entry.csv.open(entry.path, std::ios::trunc);
         if (!entry.csv)
         {
-            throw Error("cannot write " + csv.string());
+            throw Error("cannot write " + entry.path.string());
         }
         entry.csv << "time";
         for (const auto& column : entry.probe->columns())
         {
             entry.csv << ',' << column;
         }
-        entry.csv << '\n';
-        probes_.push_back(std::move(entry));
+        entry.csv << '\n' << std::flush;
     }
-    dict.checkUnknownKeys();
 }
 
 void Sampler::sample(const Particles& particles, double time, double l0)
 {
+    if (calls_++ % options_.every != 0)
+    {
+        return;
+    }
     for (auto& entry : probes_)
     {
         entry.csv << format("%.10g", time);
-        for (const double value : entry.probe->sample(particles, l0))
+        for (const double value : entry.filter.apply(time, entry.probe->sample(particles, l0)))
         {
             entry.csv << format(",%.10g", value);
         }
         entry.csv << '\n' << std::flush;
     }
+}
+
+std::vector<std::filesystem::path> Sampler::files() const
+{
+    std::vector<std::filesystem::path> paths;
+    for (const auto& entry : probes_)
+    {
+        paths.push_back(entry.path);
+    }
+    return paths;
 }
 } // namespace mps

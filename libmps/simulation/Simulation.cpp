@@ -38,12 +38,14 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
         startTime_ = case_.latestTime().value_or(startTime_);
     }
     time_ = std::make_unique<TimeControl>(controlDict, startTime_);
+    //- In-run probes every N steps (sampling/Sampler.hpp); 1 samples every step.
+    const long sampleEvery = controlDict.getOrDefault<int>("sampleEvery", 1, positiveInteger());
     controlDict.checkUnknownKeys();
 
     ParticleState state = readParticles(case_.particleFile(startTime_));
     particles_ = std::move(state.particles);
     step_ = makeSemiImplicitStep(case_, particles_.dimension);
-    sampler_ = std::make_unique<Sampler>(case_, startTime_);
+    sampler_ = std::make_unique<Sampler>(case_, startTime_, SamplerOptions{sampleEvery});
     step_->updateNumberDensity(particles_);
     lastWrittenTime_ = startTime_;
     wallStart_ = wallClock();
