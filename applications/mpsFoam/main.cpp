@@ -74,4 +74,9 @@ int main(int argc, char* argv[])
         mps::Warning << "Error: " << e.what() << std::endl;
         return 1;
     }
+    catch (const std::exception& e) // file-system and allocation failures
+    {
+        mps::Warning << "Error: " << e.what() << std::endl;
+        return 1;
+    }
 }
