@@ -13,10 +13,12 @@
 #include "geometry/Lattice.hpp"
 
 #include <string>
+#include <vector>
 
 namespace mps
 {
 class Dictionary;
+class WallGeometry;
 
 class FluidRegion
 {
@@ -30,6 +32,10 @@ public:
     //- A lattice box that holds every point of the region; the generator visits it.
     virtual IndexBox bounds() const = 0;
     virtual bool contains(const LatticeIndex& index) const = 0;
+
+    //- Called once every wall is read, before bounds() and contains(): a region bounded by
+    //  the walls (a fill from a seed point) finds its points here. Others ignore the walls.
+    virtual void bindWalls(const std::vector<const WallGeometry*>& walls) { (void)walls; }
 
 private:
     std::string name_;

@@ -75,6 +75,10 @@ std::string reportText(const GenerationReport& report)
     out << tableRow("all", "", report.all()) << '\n';
     out << "Bounding box: (" << vectorText(report.boundsMin, report.dimension, " ") << ") to ("
         << vectorText(report.boundsMax, report.dimension, " ") << ") m\n";
+    for (const auto& warning : report.warnings)
+    {
+        out << "Warning: " << warning << '\n';
+    }
     return out.str();
 }
 
@@ -95,6 +99,11 @@ std::string reportYaml(const GenerationReport& report)
         out << "  - name: " << quoted(region.name) << '\n';
         out << "    kind: " << region.kind << '\n';
         countsYaml(out, region, "    ");
+    }
+    out << "warnings:" << (report.warnings.empty() ? " []\n" : "\n");
+    for (const auto& warning : report.warnings)
+    {
+        out << "  - " << quoted(warning) << '\n';
     }
     return out.str();
 }

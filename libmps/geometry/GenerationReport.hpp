@@ -51,6 +51,9 @@ struct GenerationReport
     std::vector<RegionCount> regions;
     Vector boundsMin = Vector::Zero();
     Vector boundsMax = Vector::Zero();
+    //- Regions that made no particles of their own or overlap earlier ones (not errors: a
+    //  block resting on a tank floor shares the floor's points).
+    std::vector<std::string> warnings;
 
     //- Counts over all regions.
     RegionCount all() const;

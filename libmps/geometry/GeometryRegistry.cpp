@@ -3,6 +3,7 @@
 
 #include "dictionary/Dictionary.hpp"
 #include "geometry/BoxGeometry.hpp"
+#include "geometry/SurfaceGeometry.hpp"
 
 namespace mps
 {
@@ -26,6 +27,7 @@ const GeometryRegistry& GeometryRegistry::standard()
     {
         GeometryRegistry r;
         registerBoxGeometry(r);
+        registerSurfaceGeometry(r);
         return r;
     }();
     return registry;

@@ -48,6 +48,15 @@ ParticleGenerator::ParticleGenerator(const Dictionary& dict, const GeometryRegis
     {
         dict.error("fluid", "expected at least one fluid region");
     }
+    std::vector<const WallGeometry*> walls;
+    for (const auto& wall : walls_)
+    {
+        walls.push_back(wall.get());
+    }
+    for (const auto& fluid : fluid_)
+    {
+        fluid->bindWalls(walls);
+    }
     dict.checkUnknownKeys();
 }
 
@@ -90,6 +99,7 @@ void ParticleGenerator::addWall(std::size_t w, Claims& claims, GeneratedParticle
     const std::size_t r = regions.size();
     regions.push_back({wall.name(), "wall", {0, 0, 0}});
     auto& particles = result.particles;
+    std::size_t shared = 0;
     Lattice::forEach(wall.bounds(), [&](const LatticeIndex& index)
     {
         const int layer = wall.layerOf(index);
@@ -105,8 +115,10 @@ void ParticleGenerator::addWall(std::size_t w, Claims& claims, GeneratedParticle
             particles.add(lattice_.point(index), type);
             claims.region.push_back(r);
             ++regions[r][type];
+            return;
         }
-        else if (type == ParticleType::wall && particles.type[it->second] == ParticleType::dummy)
+        ++shared;
+        if (type == ParticleType::wall && particles.type[it->second] == ParticleType::dummy)
         {
             // Wall beats dummy: the point is on the surface of this solid, so it must take part
             // in the pressure equation whichever wall made it first.
@@ -116,6 +128,16 @@ void ParticleGenerator::addWall(std::size_t w, Claims& claims, GeneratedParticle
             ++owner[ParticleType::wall];
         }
     });
+    auto& warnings = result.report.warnings;
+    if (regions[r].total() == 0)
+    {
+        warnings.push_back("wall '" + wall.name() + "' made no particles of its own");
+    }
+    if (shared > 0)
+    {
+        warnings.push_back("wall '" + wall.name() + "' overlaps earlier walls on " +
+                           std::to_string(shared) + " lattice points (they keep their place)");
+    }
 }
 
 bool ParticleGenerator::fluidMayTake(const LatticeIndex& index) const
@@ -132,6 +154,7 @@ void ParticleGenerator::addFluid(std::size_t f, Claims& claims, GeneratedParticl
     regions.push_back({fluid.name(), "fluid", {0, 0, 0}});
     auto& particles = result.particles;
     const IndexBox bounds = fluid.bounds();
+    std::size_t shared = 0;
     Lattice::forEach(bounds, [&](const LatticeIndex& index)
     {
         if (!fluid.contains(index) || !fluidMayTake(index))
@@ -144,7 +167,17 @@ void ParticleGenerator::addFluid(std::size_t f, Claims& claims, GeneratedParticl
             claims.region.push_back(r);
             ++regions[r][ParticleType::fluid];
         }
+        else
+        {
+            ++shared;
+        }
     });
+    if (shared > 0)
+    {
+        result.report.warnings.push_back("fluid region '" + fluid.name() + "' overlaps "
+                                         "earlier fluid regions on " + std::to_string(shared) +
+                                         " lattice points");
+    }
     if (regions[r].total() == 0)
     {
         const Dictionary& dict = fluidDicts_[f];

@@ -143,8 +143,10 @@ TEST(BoxGeometry, facesWithinAHundredthOfASpacingSnap)
 
 TEST(BoxGeometry, registryListsBox)
 {
-    EXPECT_EQ(GeometryRegistry::standard().wallTypes(), std::vector<std::string>{"box"});
-    EXPECT_EQ(GeometryRegistry::standard().fluidTypes(), std::vector<std::string>{"box"});
+    EXPECT_EQ(GeometryRegistry::standard().wallTypes(),
+              (std::vector<std::string>{"box", "surface"}));
+    EXPECT_EQ(GeometryRegistry::standard().fluidTypes(),
+              (std::vector<std::string>{"box", "fill", "surface"}));
 }
 
 TEST(BoxGeometry, aRegisteredTypeIsUsedWithoutTouchingTheGenerator)
