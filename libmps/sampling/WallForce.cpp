@@ -78,7 +78,9 @@ public:
             Vector force = Vector::Zero();
             for (std::size_t i = 0; i < particles.size(); ++i)
             {
-                if (particles.type[i] == ParticleType::wall && group.contains(particles.position[i]))
+                const bool member = particles.type[i] == ParticleType::wall &&
+                                    group.contains(particles.position[i]);
+                if (member)
                 {
                     force -= particles.pressure[i] * area * normal(particles, i, l0);
                 }
