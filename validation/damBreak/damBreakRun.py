@@ -32,7 +32,8 @@ def set_key(path: Path, dotted: str, value) -> None:
     """Sets `a: v` or `a.b: v` (a key under a map) in a YAML file, keeping comments."""
     lines = path.read_text().splitlines()
     parts = dotted.split(".")
-    text = value if isinstance(value, str) else repr(value)
+    text = value if isinstance(value, str) else (f"{value:.10g}" if isinstance(value, float)
+                                                 else str(value))
     start, indent = 0, ""
     for depth, key in enumerate(parts):
         pattern = re.compile(rf"^({indent}\s*)({re.escape(key)}):(\s*)([^#]*?)(\s*#.*)?$")
@@ -40,7 +41,7 @@ def set_key(path: Path, dotted: str, value) -> None:
             match = pattern.match(lines[number])
             if match and (depth == 0) == (match.group(1) == ""):
                 if depth == len(parts) - 1:
-                    comment = match.group(5) or ""
+                    comment = "  # set by damBreakRun.py" if match.group(5) else ""
                     lines[number] = f"{match.group(1)}{key}: {text}{comment}"
                     path.write_text("\n".join(lines) + "\n")
                     return
