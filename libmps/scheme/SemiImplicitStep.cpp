@@ -3,24 +3,18 @@
 
 #include "boundary/collision.hpp"
 #include "core/Parallel.hpp"
+#include "core/wallClock.hpp"
 #include "operators/numberDensity.hpp"
 
-#include <chrono>
 
 namespace mps
 {
 namespace
 {
-double seconds()
-{
-    using clock = std::chrono::steady_clock;
-    return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
-}
-
 //- Adds the wall time since start to phase and restarts the clock.
 void lap(double& phase, double& start)
 {
-    const double now = seconds();
+    const double now = wallClock();
     phase += now - start;
     start = now;
 }
@@ -34,7 +28,7 @@ SemiImplicitStep::SemiImplicitStep(MpsParameters parameters, SchemeSettings sche
 
 StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes& times)
 {
-    double start = seconds();
+    double start = wallClock();
     sortByCell(particles);
     findNeighbours(particles, isFluid_);
     lap(times.neighbours, start);
@@ -54,7 +48,7 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
     numberDensity(neighbours_, parameters_.reNumberDensity, isFluidOrWall_,
                   particles.numberDensity); // step 2
     StepReport report = solvePressure(particles, dt, times); // steps 3 and 4
-    start = seconds();
+    start = wallClock();
 
     correct(particles, dt); // step 5
     report.maxFluidSpeed = parallelMax(particles.size(), [&](std::size_t i)

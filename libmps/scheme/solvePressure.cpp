@@ -3,24 +3,15 @@
 //  wall particles inside the fluid, warm-started from the pressure of the last step.
 #include "boundary/surfaceDetection.hpp"
 #include "core/Parallel.hpp"
+#include "core/wallClock.hpp"
 #include "operators/divergence.hpp"
 #include "pressure/groundIsolatedGroups.hpp"
 #include "pressure/pressurePoissonSource.hpp"
 #include "scheme/SemiImplicitStep.hpp"
 
-#include <chrono>
 
 namespace mps
 {
-namespace
-{
-double now()
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-} // namespace
-
 std::size_t SemiImplicitStep::detectSurface(const Particles& particles)
 {
     return mps::detectSurface(particles.numberDensity, schemes_.beta, parameters_.reference.n0,
@@ -29,7 +20,7 @@ std::size_t SemiImplicitStep::detectSurface(const Particles& particles)
 
 StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, PhaseTimes& times)
 {
-    double start = now();
+    double start = wallClock();
     const std::size_t n = particles.size();
     StepReport report;
     report.surfaceParticles = detectSurface(particles);
@@ -59,9 +50,9 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     system_.assemble(particles, neighbours_, source_, parameters_);
     report.unknowns = system_.unknownCount();
     system_.gather(particles.pressure, pressureUnknowns_);
-    times.assembly += now() - start;
+    times.assembly += wallClock() - start;
 
-    start = now();
+    start = wallClock();
     report.solver = solver_->solve(system_.matrix(), system_.rhs(), pressureUnknowns_);
     // Dirichlet and dummy particles: P = 0; unknowns: the solution.
     std::fill(particles.pressure.begin(), particles.pressure.end(), 0.0);
@@ -71,7 +62,7 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
         parallelFor(n, [&](std::size_t i)
                     { particles.pressure[i] = std::max(particles.pressure[i], 0.0); });
     }
-    times.solve += now() - start;
+    times.solve += wallClock() - start;
     return report;
 }
 } // namespace mps

@@ -4,22 +4,13 @@
 #include "core/Error.hpp"
 #include "core/Log.hpp"
 #include "core/Parallel.hpp"
+#include "core/wallClock.hpp"
 #include "io/ParticleFile.hpp"
 #include "simulation/readParameters.hpp"
 
-#include <chrono>
 
 namespace mps
 {
-namespace
-{
-double wallClock()
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-} // namespace
-
 Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxSteps)
     : case_(caseFolder), maxSteps_(maxSteps)
 {

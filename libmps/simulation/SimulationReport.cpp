@@ -2,19 +2,14 @@
 //- What mpsFoam prints: the header before the time loop, the progress lines, the summary.
 #include "core/Log.hpp"
 #include "core/Parallel.hpp"
+#include "core/wallClock.hpp"
 #include "simulation/Simulation.hpp"
 
-#include <chrono>
 
 namespace mps
 {
 namespace
 {
-double wallClock()
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
 
 std::string clockText(double seconds)
 {
