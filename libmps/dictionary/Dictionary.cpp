@@ -131,77 +131,7 @@ bool parseScalar<std::string>(const YAML::Node& node, std::string& value)
     return true;
 }
 
-std::size_t editDistance(const std::string& a, const std::string& b)
-{
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j)
-    {
-        row[j] = j;
-    }
-    for (std::size_t i = 1; i <= a.size(); ++i)
-    {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j)
-        {
-            const std::size_t above = row[j];
-            const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
 } // namespace
-
-Check<double> positive() { return {[](const double& x) { return x > 0; }, "a number > 0"}; }
-Check<double> nonNegative()
-{
-    return {[](const double& x) { return x >= 0; }, "a number >= 0"};
-}
-Check<double> openInterval(double low, double high)
-{
-    std::ostringstream text;
-    text << "a number in (" << low << ", " << high << ")";
-    return {[=](const double& x) { return x > low && x < high; }, text.str()};
-}
-Check<double> atLeast(double low)
-{
-    std::ostringstream text;
-    text << "a number >= " << low;
-    return {[=](const double& x) { return x >= low; }, text.str()};
-}
-Check<int> positiveInteger() { return {[](const int& x) { return x > 0; }, "an integer > 0"}; }
-Check<int> nonNegativeInteger()
-{
-    return {[](const int& x) { return x >= 0; }, "an integer >= 0"};
-}
-
-std::string nearestWord(const std::string& word, const std::vector<std::string>& words)
-{
-    std::string best;
-    std::size_t bestDistance = std::string::npos;
-    for (const auto& candidate : words)
-    {
-        const std::size_t d = editDistance(word, candidate);
-        if (d < bestDistance)
-        {
-            best = candidate;
-            bestDistance = d;
-        }
-    }
-    return best;
-}
-
-std::string joinWords(const std::vector<std::string>& words)
-{
-    std::string text;
-    for (const auto& w : words)
-    {
-        text += (text.empty() ? "" : " ") + w;
-    }
-    return text;
-}
 
 Dictionary::Dictionary(std::shared_ptr<State> state) : state_(std::move(state)) {}
 Dictionary::~Dictionary() = default;
