@@ -76,16 +76,34 @@ void CellList::build(const std::vector<Vector>& x, Scalar cellSize, int dimensio
     }
     sorted_.resize(n);
     fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
+    fill_.resize(std::max(fill_.size(), n));
     for (std::size_t i = 0; i < n; ++i)
     {
         sorted_[fill_[cellOf_[i]]++] = static_cast<std::uint32_t>(i);
     }
 }
+void CellList::markCells(const std::vector<char>& flag)
+{
+    marked_.assign(cellCount(), 0);
+    for (std::size_t i = 0; i < flag.size(); ++i)
+    {
+        if (flag[i])
+        {
+            marked_[cellOf_[i]] = 1;
+        }
+    }
+}
+
 void CellList::adoptCellOrder()
 {
     for (std::size_t s = 0; s < sorted_.size(); ++s)
     {
+        fill_[s] = cellOf_[sorted_[s]];
+    }
+    for (std::size_t s = 0; s < sorted_.size(); ++s)
+    {
         sorted_[s] = static_cast<std::uint32_t>(s);
+        cellOf_[s] = fill_[s];
     }
 }
 } // namespace mps

@@ -28,6 +28,32 @@ public:
     template<class Function>
     void forEachCandidate(const Vector& xi, Function&& f) const
     {
+        forEachRowOfCells(xi, [&](std::size_t firstCell, std::size_t lastCell)
+        {
+            for (std::size_t s = cellStart_[firstCell]; s < cellStart_[lastCell + 1]; ++s)
+            {
+                f(sorted_[s]);
+            }
+        });
+    }
+
+    template<class Function>
+    void forEachCellAround(const Vector& x, Function&& f) const
+    {
+        forEachRowOfCells(x, [&](std::size_t firstCell, std::size_t lastCell)
+        {
+            for (std::size_t cell = firstCell; cell <= lastCell; ++cell)
+            {
+                f(cell);
+            }
+        });
+    }
+
+private:
+    //- Calls f(first, last) for each run of cells along x around position xi (up to 3 x 3).
+    template<class Function>
+    void forEachRowOfCells(const Vector& xi, Function&& f) const
+    {
         const std::array<int, 3> c = cellCoordinates(xi);
         const int kLow = dimension_ == 3 ? -1 : 0;
         const int kHigh = dimension_ == 3 ? 1 : 0;
@@ -48,14 +74,22 @@ public:
                 // The three cells along x are contiguous in the sorted array.
                 const int iLow = std::max(c[0] - 1, 0);
                 const int iHigh = std::min(c[0] + 1, size_[0] - 1);
-                const std::size_t first = cellStart_[cellIndex(iLow, j, k)];
-                const std::size_t last = cellStart_[cellIndex(iHigh, j, k) + 1];
-                for (std::size_t s = first; s < last; ++s)
-                {
-                    f(sorted_[s]);
-                }
+                f(cellIndex(iLow, j, k), cellIndex(iHigh, j, k));
             }
         }
+    }
+
+public:
+
+    //- Marks the cells holding at least one particle with flag[i] != 0.
+    void markCells(const std::vector<char>& flag);
+    //- True when a cell around x (its own included) was marked: then a marked particle may
+    //  lie within one cell size of x; otherwise none does.
+    bool markedAround(const Vector& x) const
+    {
+        bool found = false;
+        forEachCellAround(x, [&](std::size_t cell) { found = found || marked_[cell]; });
+        return found;
     }
 
     //- After the particles were reordered by order(), particle k is the k-th in cell order.
@@ -77,6 +111,7 @@ private:
     std::vector<std::uint32_t> cellOf_;
     std::vector<std::uint32_t> cellStart_;
     std::vector<std::uint32_t> sorted_;
-    std::vector<std::uint32_t> fill_; // scatter positions, kept to avoid per-step allocation
+    std::vector<std::uint32_t> fill_;
+    std::vector<char> marked_; // scatter positions, kept to avoid per-step allocation
 };
 } // namespace mps

@@ -37,7 +37,8 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
     lap(times.explicitPart, start);
 
     cells_.build(particles.position, parameters_.largestRadius(), parameters_.dimension);
-    findNeighbours(particles, isFluidOrWall_);
+    markActiveRows(particles);
+    findNeighbours(particles, isActive_);
     if (schemes_.collision.enabled)
     {
         collide(particles, neighbours_, schemes_.collision, parameters_.l0, dt, velocityWork_);
@@ -45,7 +46,7 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
     }
     lap(times.neighbours, start);
 
-    numberDensity(neighbours_, parameters_.reNumberDensity, isFluidOrWall_,
+    numberDensity(neighbours_, parameters_.reNumberDensity, isActive_,
                   particles.numberDensity); // step 2
     StepReport report = solvePressure(particles, dt, times); // steps 3 and 4
     start = wallClock();
@@ -72,6 +73,22 @@ void SemiImplicitStep::sortByCell(Particles& particles)
         isFluid_[i] = particles.type[i] == ParticleType::fluid;
         isFluidOrWall_[i] = particles.type[i] != ParticleType::dummy;
     }
+}
+
+//- Fluid particles, and the wall particles that have fluid within reach: only these need a
+//  neighbour list, a number density and possibly a pressure unknown. A wall particle with no
+//  fluid in the cells around it has no fluid within any interaction radius; it keeps its last
+//  number density and is a Dirichlet (P = 0) neighbour, as it would be on the free surface
+//  anyway (walls and dummies alone fill at most half of its neighbourhood).
+void SemiImplicitStep::markActiveRows(const Particles& particles)
+{
+    cells_.markCells(isFluid_);
+    isActive_.resize(particles.size());
+    parallelFor(particles.size(), [&](std::size_t i)
+    {
+        isActive_[i] = isFluid_[i] || (particles.type[i] == ParticleType::wall &&
+                                       cells_.markedAround(particles.position[i]));
+    });
 }
 
 void SemiImplicitStep::findNeighbours(const Particles& particles, const std::vector<char>& rows)

@@ -64,6 +64,7 @@ public:
 
 private:
     void sortByCell(Particles& particles);
+    void markActiveRows(const Particles& particles);
     void findNeighbours(const Particles& particles, const std::vector<char>& rows);
     void predict(Particles& particles, Scalar dt);
     std::size_t detectSurface(const Particles& particles);
@@ -81,6 +82,7 @@ private:
     // Work arrays, sized once and reused every step.
     std::vector<char> isFluid_;
     std::vector<char> isFluidOrWall_;
+    std::vector<char> isActive_; // fluid, and walls with fluid in reach: the rows of a step
     std::vector<char> isSurface_;
     std::vector<char> isUnknown_;
     std::vector<Scalar> source_;

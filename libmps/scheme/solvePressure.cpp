@@ -15,7 +15,7 @@ namespace mps
 std::size_t SemiImplicitStep::detectSurface(const Particles& particles)
 {
     return mps::detectSurface(particles.numberDensity, schemes_.beta, parameters_.reference.n0,
-                              isFluidOrWall_, isSurface_);
+                              isActive_, isSurface_);
 }
 
 StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, PhaseTimes& times)
@@ -30,7 +30,7 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     const bool mixed = schemes_.sourceTerm == "mixed";
     parallelFor(n, [&](std::size_t i)
     {
-        isUnknown_[i] = isFluidOrWall_[i] && !isSurface_[i];
+        isUnknown_[i] = isActive_[i] && !isSurface_[i];
         if (!isUnknown_[i])
         {
             return;
