@@ -87,30 +87,32 @@ def fmt(value: float, digits: int = 3) -> str:
     return "-" if value is None or not math.isfinite(value) else f"{value:.{digits}f}"
 
 
-def pareto(rows: list[dict]) -> set[str]:
-    """Rows no other row beats on both wall time and front RMS."""
+def pareto(rows: list[dict], error: str) -> set[str]:
+    """Rows no other row beats on both wall time and the error."""
     best = set()
     for row in rows:
-        if not any(o["wall_time"] <= row["wall_time"] and o["front_rms"] <= row["front_rms"]
-                   and (o["wall_time"], o["front_rms"]) != (row["wall_time"], row["front_rms"])
+        if not any(o["wall_time"] <= row["wall_time"] and o[error] <= row[error]
+                   and (o["wall_time"], o[error]) != (row["wall_time"], row[error])
                    for o in rows):
             best.add(row["name"])
     return best
 
 
 def markdown(rows: list[dict]) -> str:
-    front = pareto(rows)
+    front, height = pareto(rows, "front_rms"), pareto(rows, "height_rms")
     lines = [
         "| row | what | particles | steps | wall s | particle-steps/s | front RMS (L) | "
-        "front max (L) | height RMS (L) | dT at Z=3L | Pareto |",
+        "front max (L) | height RMS (L) | dT at Z=3L | Pareto (front, height) |",
         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|",
     ]
     for r in rows:
+        wins = [k for k, best in (("front", front), ("height", height)) if r["name"] in best]
         lines.append(
             f"| {r['name']} | {r['description']} | {int(r['particles'])} | {int(r['steps'])} | "
             f"{r['wall_time']:.1f} | {r['throughput']:.3g} | {fmt(r['front_rms'])} | "
             f"{fmt(r['front_max'])} | {fmt(r['height_rms'])} | "
-            f"{fmt(r['arrival3_error'], 2)} | {'yes' if r['name'] in front else ''} |")
+            f"{fmt(r['arrival3_error'], 2)} | "
+            f"{', '.join(wins)} |")
     missing = [name for name in ROWS if name not in {r["name"] for r in rows}]
     note = f"\nNot run yet: {', '.join(missing)}.\n" if missing else "\n"
     end_times = sorted({r["end_time"] for r in rows})
@@ -122,22 +124,24 @@ def markdown(rows: list[dict]) -> str:
 
 
 def plot(rows: list[dict], path: Path) -> None:
-    front = pareto(rows)
-    figure, axes = plt.subplots(figsize=(6.5, 4.5), constrained_layout=True)
-    for r in rows:
-        colour = "C3" if r["name"] in front else "C0"
-        axes.plot(r["wall_time"], r["front_rms"], "o", color=colour)
-        axes.annotate(r["name"], (r["wall_time"], r["front_rms"]), fontsize="small",
-                      xytext=(4, 4), textcoords="offset points")
-    best = sorted((r for r in rows if r["name"] in front), key=lambda r: r["wall_time"])
-    axes.plot([r["wall_time"] for r in best], [r["front_rms"] for r in best], "--", color="C3",
-              linewidth=0.8, label="Pareto front")
-    axes.set_xscale("log")
-    axes.set_xlabel("wall time (s)")
-    axes.set_ylabel("surge front RMS error vs Martin & Moyce (L)")
-    axes.set_title("damBreak: speed against error")
-    axes.grid(True, which="both", linewidth=0.4, alpha=0.6)
-    axes.legend(fontsize="small")
+    """Error against wall time, one panel per error, each with its Pareto front."""
+    figure, panels = plt.subplots(1, 2, figsize=(11, 4.5), constrained_layout=True)
+    for axes, error, label in ((panels[0], "front_rms", "surge front RMS error (L)"),
+                               (panels[1], "height_rms", "column height RMS error (L)")):
+        best = pareto(rows, error)
+        for r in rows:
+            axes.plot(r["wall_time"], r[error], "o", color="C3" if r["name"] in best else "C0")
+            axes.annotate(r["name"], (r["wall_time"], r[error]), fontsize="small",
+                          xytext=(4, 4), textcoords="offset points")
+        front = sorted((r for r in rows if r["name"] in best), key=lambda r: r["wall_time"])
+        axes.step([r["wall_time"] for r in front], [r[error] for r in front], where="post",
+                  linestyle="--", color="C3", linewidth=0.8, label="Pareto front")
+        axes.set_xscale("log")
+        axes.set_xlabel("wall time (s)")
+        axes.set_ylabel(label + " vs Martin & Moyce 1952")
+        axes.grid(True, which="both", linewidth=0.4, alpha=0.6)
+        axes.legend(fontsize="small")
+    figure.suptitle("damBreak: speed against error")
     figure.savefig(path, dpi=150)
     plt.close(figure)
 
