@@ -32,7 +32,8 @@ struct Particles
     //- Appends one particle at rest with zero pressure; its id is its creation index.
     void add(const Vector& x, ParticleType t);
 
-    //- Reorders every array so that new index k holds old particle order[k].
+    //- Reorders every array so that new index k holds old particle order[k]; an increasing
+    //  order shorter than size() selects those particles.
     void permute(const std::vector<std::size_t>& order);
 
     //- Number of particles of each type, indexed by ParticleType.

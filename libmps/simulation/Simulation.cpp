@@ -6,8 +6,10 @@
 #include "core/Parallel.hpp"
 #include "core/wallClock.hpp"
 #include "io/ParticleFile.hpp"
+#include "simulation/physicsFault.hpp"
 #include "simulation/readParameters.hpp"
 
+#include <cmath>
 
 namespace mps
 {
@@ -31,11 +33,19 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
     time_ = std::make_unique<TimeControl>(controlDict, startTime_);
     //- In-run probes every N steps (sampling/Sampler.hpp); 1 samples every step.
     const long sampleEvery = controlDict.getOrDefault<int>("sampleEvery", 1, positiveInteger());
+    const std::optional<double> maxSpeed =
+        controlDict.found("maxSpeed")
+            ? std::optional<double>(controlDict.get<double>("maxSpeed", positive()))
+            : std::nullopt;
     controlDict.checkUnknownKeys();
 
     ParticleState state = readParticles(case_.particleFile(startTime_));
     particles_ = std::move(state.particles);
     step_ = makeSemiImplicitStep(case_, particles_.dimension);
+    const Vector& g = step_->parameters().g;
+    domain_ = domainOf(particles_, g);
+    const double freeFall = std::sqrt(2 * g.norm() * domain_.wallHeight);
+    maxSpeed_ = maxSpeed.value_or(freeFall > 0 ? 10 * freeFall : 1e300);
     sampler_ = std::make_unique<Sampler>(case_, startTime_, SamplerOptions{sampleEvery});
     step_->updateNumberDensity(particles_);
     lastWrittenTime_ = startTime_;
@@ -49,8 +59,15 @@ bool Simulation::running() const
 
 void Simulation::advance()
 {
+    lastGood_ = particles_;
+    lastGoodTime_ = time_->time();
     lastDeltaT_ = time_->nextDeltaT(lastReport_.maxFluidSpeed, step_->parameters().l0);
     lastReport_ = step_->advance(particles_, lastDeltaT_, phaseTimes_);
+    if (const auto fault = physicsFault(particles_, maxSpeed_))
+    {
+        stopOnFault(*fault);
+    }
+    removedParticles_ += removeParticlesOutside(particles_, domain_);
     time_->advance(lastDeltaT_);
     ++stepsRun_;
     iterationsTotal_ += lastReport_.solver.iterations;
@@ -58,6 +75,20 @@ void Simulation::advance()
     {
         ++unconvergedSolves_;
     }
+}
+
+void Simulation::stopOnFault(const std::string& fault)
+{
+    // Keep the last sound state, unless it is already on disk.
+    if (lastGoodTime_ != lastWrittenTime_)
+    {
+        writeParticles(case_.particleFile(lastGoodTime_), lastGood_, lastGoodTime_);
+        case_.writePvdIndex();
+    }
+    throw RunTimeFault(format("step %ld, time %g s (dt %g s): ", time_->step() + 1,
+                              lastGoodTime_ + lastDeltaT_, lastDeltaT_) +
+                       fault + "\nThe last sound state, at time " + timeName(lastGoodTime_) +
+                       " s, is written.");
 }
 
 void Simulation::sample()

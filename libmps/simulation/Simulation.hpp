@@ -8,6 +8,7 @@
 #include "io/CaseFolder.hpp"
 #include "particles/Particles.hpp"
 #include "sampling/Sampler.hpp"
+#include "simulation/Domain.hpp"
 #include "scheme/SemiImplicitStep.hpp"
 #include "time/TimeControl.hpp"
 
@@ -40,12 +41,19 @@ public:
     const Particles& particles() const { return particles_; }
 
 private:
+    [[noreturn]] void stopOnFault(const std::string& fault);
+
     CaseFolder case_;
     std::optional<long> maxSteps_;
     Particles particles_;
     std::unique_ptr<TimeControl> time_;
     std::unique_ptr<SemiImplicitStep> step_;
     std::unique_ptr<Sampler> sampler_;
+    Domain domain_;
+    double maxSpeed_ = 1e300;
+    std::size_t removedParticles_ = 0;
+    Particles lastGood_; // the state before the present step, written if the step goes wrong
+    double lastGoodTime_ = 0;
     PhaseTimes phaseTimes_;
     StepReport lastReport_;
     double startTime_ = 0;

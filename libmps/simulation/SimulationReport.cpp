@@ -47,6 +47,8 @@ std::string Simulation::header() const
         text += format("Time        %g to %g s, fixed dt %g s, write every %g s\n",
                        time_->time(), time_->endTime(), time_->deltaT(), time_->writeInterval());
     }
+    text += "Domain      " + domain_.describe() +
+            format(" (fluid leaving it is removed); maxSpeed %g m/s\n", maxSpeed_);
     text += format("Threads     %d\n", threadCount());
     return text;
 }
@@ -63,12 +65,17 @@ std::string Simulation::progressLine(bool force)
     const double done = time_->time() - startTime_;
     const double eta = done > 0 ? elapsed * (time_->endTime() - time_->time()) / done : 0.0;
     const double courant = lastReport_.maxFluidSpeed * lastDeltaT_ / step_->parameters().l0;
-    return format("Step %7ld  Time = %.5f s  dt = %.3e  Co = %.3f  PPE iters = %4d  "
-                  "residual = %.2e  surface = %6zu  Clock = %s  ETA = %s\n",
-                  time_->step(), time_->time(), lastDeltaT_, courant,
-                  lastReport_.solver.iterations, lastReport_.solver.residual,
-                  lastReport_.surfaceParticles, clockText(elapsed).c_str(),
-                  clockText(eta).c_str());
+    std::string line =
+        format("Step %7ld  Time = %.5f s  dt = %.3e  Co = %.3f  PPE iters = %4d  "
+               "residual = %.2e  surface = %6zu  Clock = %s  ETA = %s",
+               time_->step(), time_->time(), lastDeltaT_, courant, lastReport_.solver.iterations,
+               lastReport_.solver.residual, lastReport_.surfaceParticles,
+               clockText(elapsed).c_str(), clockText(eta).c_str());
+    if (removedParticles_ > 0)
+    {
+        line += format("  removed = %zu", removedParticles_);
+    }
+    return line + "\n";
 }
 
 std::string Simulation::summary() const
@@ -84,6 +91,8 @@ std::string Simulation::summary() const
     text += format("Throughput  %.3g particle-steps/s (%zu particles)\n",
                    wall > 0 ? double(particles_.size()) * stepsRun_ / wall : 0.0,
                    particles_.size());
+    text += format("Removed     %zu fluid particles that left the domain (%zu fluid remain)\n",
+                   removedParticles_, particles_.countByType()[0]);
     text += format("PPE         %.1f iterations per step, %ld solves not converged\n",
                    stepsRun_ > 0 ? iterationsTotal_ / stepsRun_ : 0.0, unconvergedSolves_);
     text += format("Phases      neighbours %.1f%%  explicit %.1f%%  PPE assembly %.1f%%  "

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "simulation/Domain.hpp"
+
+#include "core/Log.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mps
+{
+namespace
+{
+constexpr double unbounded = 1e300;
+}
+
+std::string Domain::describe() const
+{
+    const auto bound = [](double v) { return std::abs(v) >= unbounded ? std::string("open")
+                                                                      : format("%g", v); };
+    std::string text = "x [" + bound(low[0]) + ", " + bound(high[0]) + "], y [" + bound(low[1]) +
+                       ", " + bound(high[1]) + "], z [" + bound(low[2]) + ", " + bound(high[2]) +
+                       "] m";
+    return text;
+}
+
+Domain domainOf(const Particles& particles, const Vector& g)
+{
+    Domain domain;
+    Vector low = Vector::Constant(unbounded), high = Vector::Constant(-unbounded);
+    bool anyWall = false;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (!particles.isFluid(i))
+        {
+            low = low.cwiseMin(particles.position[i]);
+            high = high.cwiseMax(particles.position[i]);
+            anyWall = true;
+        }
+    }
+    if (!anyWall)
+    {
+        return domain;
+    }
+    if (g.norm() > 0)
+    {
+        domain.wallHeight = (high - low).cwiseAbs().dot(g.cwiseAbs()) / g.norm();
+    }
+    for (int d = 0; d < particles.dimension; ++d)
+    {
+        domain.low[d] = g[d] > 0 ? -unbounded : low[d];
+        domain.high[d] = g[d] < 0 ? unbounded : high[d];
+    }
+    return domain;
+}
+
+std::size_t removeParticlesOutside(Particles& particles, const Domain& domain)
+{
+    std::vector<std::size_t> keep;
+    keep.reserve(particles.size());
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (!particles.isFluid(i) || domain.contains(particles.position[i]))
+        {
+            keep.push_back(i);
+        }
+    }
+    const std::size_t removed = particles.size() - keep.size();
+    if (removed > 0)
+    {
+        particles.permute(keep); // a selection: keep is increasing, so order is preserved
+    }
+    return removed;
+}
+} // namespace mps
