@@ -2,6 +2,7 @@
 #include "dictionary/Dictionary.hpp"
 
 #include "core/Error.hpp"
+#include "dictionary/DictionaryState.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,125 +14,8 @@
 
 namespace mps
 {
-struct Dictionary::State
-{
-    YAML::Node yaml;
-    std::filesystem::path file;
-    std::string path;
-    mutable std::set<std::string> used;
-    mutable std::vector<std::shared_ptr<State>> children;
-};
+using namespace dictionaryDetail;
 
-namespace
-{
-std::string markText(const std::filesystem::path& file, const YAML::Mark& mark)
-{
-    std::ostringstream out;
-    out << file.string();
-    if (mark.line >= 0)
-    {
-        out << ':' << mark.line + 1 << ':' << mark.column + 1;
-    }
-    return out.str();
-}
-
-std::string describe(const YAML::Node& node)
-{
-    if (node.IsScalar())
-    {
-        return "'" + node.Scalar() + "'";
-    }
-    if (node.IsSequence())
-    {
-        return "a list";
-    }
-    if (node.IsMap())
-    {
-        return "a dictionary";
-    }
-    return "nothing";
-}
-
-template<class T>
-const char* typeName();
-template<>
-const char* typeName<double>() { return "a number"; }
-template<>
-const char* typeName<int>() { return "an integer"; }
-template<>
-const char* typeName<bool>() { return "true or false"; }
-template<>
-const char* typeName<std::string>() { return "a word"; }
-
-// yaml-cpp accepts "1e-3" as double but also silently truncates nothing; we parse numbers with
-// strtod ourselves so that "1.0e-06", "1e-6" and ".5" all read the same and junk is rejected.
-bool parseDouble(const std::string& text, double& value)
-{
-    if (text.empty())
-    {
-        return false;
-    }
-    char* end = nullptr;
-    value = std::strtod(text.c_str(), &end);
-    return end == text.c_str() + text.size() && std::isfinite(value);
-}
-
-bool parseInt(const std::string& text, int& value)
-{
-    double d = 0;
-    if (!parseDouble(text, d) || d != std::floor(d) || std::abs(d) > 2.0e9)
-    {
-        return false;
-    }
-    value = static_cast<int>(d);
-    return true;
-}
-
-bool parseBool(const std::string& text, bool& value)
-{
-    static const std::set<std::string> yes{"true", "yes", "on"}, no{"false", "no", "off"};
-    if (yes.count(text))
-    {
-        value = true;
-        return true;
-    }
-    if (no.count(text))
-    {
-        value = false;
-        return true;
-    }
-    return false;
-}
-
-template<class T>
-bool parseScalar(const YAML::Node& node, T& value);
-template<>
-bool parseScalar<double>(const YAML::Node& node, double& value)
-{
-    return node.IsScalar() && parseDouble(node.Scalar(), value);
-}
-template<>
-bool parseScalar<int>(const YAML::Node& node, int& value)
-{
-    return node.IsScalar() && parseInt(node.Scalar(), value);
-}
-template<>
-bool parseScalar<bool>(const YAML::Node& node, bool& value)
-{
-    return node.IsScalar() && parseBool(node.Scalar(), value);
-}
-template<>
-bool parseScalar<std::string>(const YAML::Node& node, std::string& value)
-{
-    if (!node.IsScalar() || node.Scalar().empty())
-    {
-        return false;
-    }
-    value = node.Scalar();
-    return true;
-}
-
-} // namespace
 
 Dictionary::Dictionary(std::shared_ptr<State> state) : state_(std::move(state)) {}
 Dictionary::~Dictionary() = default;
@@ -240,87 +124,6 @@ T Dictionary::get(const std::string& key, const std::optional<Check<T>>& check) 
     if (check && !check->accepts(result))
     {
         error(key, "expected " + check->expected + ", found " + describe(value));
-    }
-    return result;
-}
-
-template<>
-std::vector<double> Dictionary::get(const std::string& key,
-                                    const std::optional<Check<std::vector<double>>>& check) const
-{
-    const YAML::Node value = node(key);
-    if (!value || !value.IsSequence())
-    {
-        error(key, std::string(value ? "expected a list of numbers, found " + describe(value)
-                                     : "missing; expected a list of numbers"));
-    }
-    std::vector<double> result;
-    for (const auto& item : value)
-    {
-        double x = 0;
-        if (!parseScalar<double>(item, x))
-        {
-            throw InputError(markText(state_->file, item.Mark()),
-                             "'" + key + "': expected a number, found " + describe(item));
-        }
-        result.push_back(x);
-    }
-    if (check && !check->accepts(result))
-    {
-        error(key, "expected " + check->expected);
-    }
-    return result;
-}
-
-template<>
-std::vector<std::string> Dictionary::get(
-    const std::string& key, const std::optional<Check<std::vector<std::string>>>& check) const
-{
-    const YAML::Node value = node(key);
-    if (!value || !value.IsSequence())
-    {
-        error(key, std::string(value ? "expected a list of words, found " + describe(value)
-                                     : "missing; expected a list of words"));
-    }
-    std::vector<std::string> result;
-    for (const auto& item : value)
-    {
-        std::string word;
-        if (!parseScalar<std::string>(item, word))
-        {
-            throw InputError(markText(state_->file, item.Mark()),
-                             "'" + key + "': expected a word, found " + describe(item));
-        }
-        result.push_back(word);
-    }
-    if (check && !check->accepts(result))
-    {
-        error(key, "expected " + check->expected);
-    }
-    return result;
-}
-
-template<>
-Vector Dictionary::get(const std::string& key, const std::optional<Check<Vector>>& check) const
-{
-    const YAML::Node value = node(key);
-    if (!value || !value.IsSequence() || value.size() != 3)
-    {
-        error(key, std::string("expected a vector [x, y, z], found ") +
-                       (value ? describe(value) : "nothing"));
-    }
-    Vector result;
-    for (int k = 0; k < 3; ++k)
-    {
-        if (!parseScalar<double>(value[k], result[k]))
-        {
-            throw InputError(markText(state_->file, value[k].Mark()),
-                             "'" + key + "': expected a number, found " + describe(value[k]));
-        }
-    }
-    if (check && !check->accepts(result))
-    {
-        error(key, "expected " + check->expected);
     }
     return result;
 }
