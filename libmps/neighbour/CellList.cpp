@@ -27,8 +27,9 @@ std::array<int, 3> CellList::cellCoordinates(const Vector& x) const
     return c;
 }
 
-void CellList::build(const std::vector<Vector>& x, Scalar cellSize, int dimension)
+void CellList::build(const std::vector<Vector>& x, Scalar radius, int dimension)
 {
+    const Scalar cellSize = radius / cellsPerRadius;
     dimension_ = dimension;
     cellSize_ = cellSize;
     const std::size_t n = x.size();

@@ -2,8 +2,9 @@
 #pragma once
 //- Description
 //  Cell-linked list for the neighbour search: particles are binned into square (2D) or cubic
-//  (3D) cells of side cellSize >= the largest interaction radius, so every neighbour of a
-//  particle lies in its own or an adjacent cell. The binning is a stable counting sort; its
+//  (3D) cells of side radius / cellsPerRadius, so every neighbour within radius of a particle
+//  lies within cellsPerRadius cells of its own. Half-radius cells (5 x 5 x 5 around a particle)
+//  test about 40 % fewer candidates than radius-sized ones (3 x 3 x 3). The binning is a stable counting sort; its
 //  order() also serves to reorder the particles by cell, which keeps neighbours close in memory.
 #include "core/Types.hpp"
 
@@ -19,7 +20,9 @@ class CellList
 public:
     //- Bins x into cells over the bounding box of x. Throws RunTimeFault when the box would
     //  need an unreasonable number of cells (a particle thrown far away, or NaN positions).
-    void build(const std::vector<Vector>& x, Scalar cellSize, int dimension);
+    void build(const std::vector<Vector>& x, Scalar radius, int dimension);
+
+    static constexpr int cellsPerRadius = 2;
 
     //- Particle indices sorted by cell (stable): a permutation of 0..n-1.
     const std::vector<std::uint32_t>& order() const { return sorted_; }
@@ -50,13 +53,14 @@ public:
     }
 
 private:
-    //- Calls f(first, last) for each run of cells along x around position xi (up to 3 x 3).
+    //- Calls f(first, last) for each run of cells along x around position xi.
     template<class Function>
     void forEachRowOfCells(const Vector& xi, Function&& f) const
     {
         const std::array<int, 3> c = cellCoordinates(xi);
-        const int kLow = dimension_ == 3 ? -1 : 0;
-        const int kHigh = dimension_ == 3 ? 1 : 0;
+        constexpr int reach = cellsPerRadius;
+        const int kLow = dimension_ == 3 ? -reach : 0;
+        const int kHigh = dimension_ == 3 ? reach : 0;
         for (int dk = kLow; dk <= kHigh; ++dk)
         {
             const int k = c[2] + dk;
@@ -64,16 +68,16 @@ private:
             {
                 continue;
             }
-            for (int dj = -1; dj <= 1; ++dj)
+            for (int dj = -reach; dj <= reach; ++dj)
             {
                 const int j = c[1] + dj;
                 if (j < 0 || j >= size_[1])
                 {
                     continue;
                 }
-                // The three cells along x are contiguous in the sorted array.
-                const int iLow = std::max(c[0] - 1, 0);
-                const int iHigh = std::min(c[0] + 1, size_[0] - 1);
+                // The cells along x are contiguous in the sorted array.
+                const int iLow = std::max(c[0] - reach, 0);
+                const int iHigh = std::min(c[0] + reach, size_[0] - 1);
                 f(cellIndex(iLow, j, k), cellIndex(iHigh, j, k));
             }
         }
