@@ -77,10 +77,10 @@ void SemiImplicitStep::sortByCell(Particles& particles)
 
 //- Fluid particles, and the wall particles that have fluid within reach: only these need a
 //  neighbour list, a number density and possibly a pressure unknown. A wall particle with no
-//  fluid in the cells around it has no fluid within any interaction radius; it keeps its last
-//  number density and is a Dirichlet (P = 0) neighbour, as it would be on the free surface
+//  fluid in the cells around it has no fluid within any interaction radius; it leaves its
+//  number density unset (0) and is a Dirichlet (P = 0) neighbour, as it would be on the free surface
 //  anyway (walls and dummies alone fill at most half of its neighbourhood).
-void SemiImplicitStep::markActiveRows(const Particles& particles)
+void SemiImplicitStep::markActiveRows(Particles& particles)
 {
     cells_.markCells(isFluid_);
     isActive_.resize(particles.size());
@@ -88,6 +88,12 @@ void SemiImplicitStep::markActiveRows(const Particles& particles)
     {
         isActive_[i] = isFluid_[i] || (particles.type[i] == ParticleType::wall &&
                                        cells_.markedAround(particles.position[i]));
+        if (!isActive_[i] && particles.type[i] == ParticleType::wall)
+        {
+            // Not computed: 0 says so in the output, and keeps a restarted run's state the
+            // same as an uninterrupted one's.
+            particles.numberDensity[i] = 0;
+        }
     });
 }
 

@@ -64,7 +64,7 @@ public:
 
 private:
     void sortByCell(Particles& particles);
-    void markActiveRows(const Particles& particles);
+    void markActiveRows(Particles& particles);
     void findNeighbours(const Particles& particles, const std::vector<char>& rows);
     void predict(Particles& particles, Scalar dt);
     std::size_t detectSurface(const Particles& particles);

@@ -30,7 +30,7 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
     {
         startTime_ = case_.latestTime().value_or(startTime_);
     }
-    time_ = std::make_unique<TimeControl>(controlDict, startTime_);
+    time_ = std::make_unique<TimeControl>(controlDict, startTime_); // checks its keys now
     //- In-run probes every N steps (sampling/Sampler.hpp); 1 samples every step.
     const long sampleEvery = controlDict.getOrDefault<int>("sampleEvery", 1, positiveInteger());
     const std::optional<double> maxSpeed =
@@ -41,6 +41,10 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
 
     ParticleState state = readParticles(case_.particleFile(startTime_));
     particles_ = std::move(state.particles);
+    // The time stored in the file, not the folder name's rounding of it: a restarted run then
+    // takes exactly the steps an uninterrupted one would.
+    startTime_ = state.time;
+    time_ = std::make_unique<TimeControl>(controlDict, startTime_);
     step_ = makeSemiImplicitStep(case_, particles_.dimension);
     const Vector& g = step_->parameters().g;
     domain_ = domainOf(particles_, g);
@@ -48,6 +52,9 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
     maxSpeed_ = maxSpeed.value_or(freeFall > 0 ? 10 * freeFall : 1e300);
     sampler_ = std::make_unique<Sampler>(case_, startTime_, SamplerOptions{sampleEvery});
     step_->updateNumberDensity(particles_);
+    // The first step's dt comes from the state read, exactly as if the run had gone on.
+    lastReport_.maxFluidSpeed = parallelMax(particles_.size(), [&](std::size_t i)
+    { return particles_.isFluid(i) ? particles_.velocity[i].norm() : 0.0; });
     lastWrittenTime_ = startTime_;
     wallStart_ = wallClock();
 }
@@ -67,7 +74,13 @@ void Simulation::advance()
     {
         stopOnFault(*fault);
     }
-    removedParticles_ += removeParticlesOutside(particles_, domain_);
+    if (const std::size_t removed = removeParticlesOutside(particles_, domain_))
+    {
+        removedParticles_ += removed;
+        // The next dt must not depend on particles that are gone (nor differ on a restart).
+        lastReport_.maxFluidSpeed = parallelMax(particles_.size(), [&](std::size_t i)
+        { return particles_.isFluid(i) ? particles_.velocity[i].norm() : 0.0; });
+    }
     time_->advance(lastDeltaT_);
     ++stepsRun_;
     iterationsTotal_ += lastReport_.solver.iterations;

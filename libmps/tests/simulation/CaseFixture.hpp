@@ -82,9 +82,9 @@ public:
     //- mpsFoam's time loop, calling afterStep(simulation) after every step; returns the final
     //  particles.
     template<class AfterStep>
-    Particles run(AfterStep&& afterStep) const
+    Particles runWith(AfterStep&& afterStep, std::optional<long> maxSteps = {}) const
     {
-        Simulation simulation{CaseFolder(root_)};
+        Simulation simulation(CaseFolder(root_), maxSteps);
         simulation.sample();
         while (simulation.running())
         {
@@ -97,9 +97,9 @@ public:
         return simulation.particles();
     }
 
-    Particles run() const
+    Particles run(std::optional<long> maxSteps = {}) const
     {
-        return run([](const Simulation&) {});
+        return runWith([](const Simulation&) {}, maxSteps);
     }
 
 private:

@@ -53,7 +53,7 @@ fluid:
     };
     double sum = 0;
     long count = 0;
-    const mps::Particles final = tank.run([&](const mps::Simulation& simulation)
+    const mps::Particles final = tank.runWith([&](const mps::Simulation& simulation)
     {
         if (simulation.time().time() < 0.5)
         {
