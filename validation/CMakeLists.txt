@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Validation scripts that run in CI (label `validation`): short, with pass/fail bounds.
+add_test(NAME reliability_killRestart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reliability/killRestart -kills 10
+                 -dest ${CMAKE_CURRENT_BINARY_DIR}/killRestart)
+set_tests_properties(reliability_killRestart PROPERTIES
+    ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
+    LABELS validation
+    TIMEOUT 900)
