@@ -7,3 +7,10 @@ set_tests_properties(reliability_killRestart PROPERTIES
     ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
     LABELS validation
     TIMEOUT 900)
+add_test(NAME reliability_badInputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reliability/badInputs
+                 -dest ${CMAKE_CURRENT_BINARY_DIR}/badInputs)
+set_tests_properties(reliability_badInputs PROPERTIES
+    ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
+    LABELS validation
+    TIMEOUT 600)
