@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "particles/Particles.hpp"
 
+#include "core/Parallel.hpp"
+
 namespace mps
 {
 void Particles::reserve(std::size_t n)
@@ -57,6 +59,12 @@ void Particles::permute(const std::vector<std::size_t>& order)
     permuteArray(numberDensity, order);
     permuteArray(type, order);
     permuteArray(id, order);
+}
+
+Scalar maxFluidSpeed(const Particles& particles)
+{
+    return parallelMax(particles.size(), [&](std::size_t i)
+                       { return particles.isFluid(i) ? particles.velocity[i].norm() : 0.0; });
 }
 
 std::array<std::size_t, 3> Particles::countByType() const

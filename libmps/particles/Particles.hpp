@@ -41,4 +41,7 @@ struct Particles
 
     bool isFluid(std::size_t i) const { return type[i] == ParticleType::fluid; }
 };
+
+//- The largest fluid speed |u|: the Courant limit of the next step is taken from it.
+Scalar maxFluidSpeed(const Particles& particles);
 } // namespace mps

@@ -52,8 +52,7 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
     start = wallClock();
 
     correct(particles, dt); // step 5
-    report.maxFluidSpeed = parallelMax(particles.size(), [&](std::size_t i)
-    { return isFluid_[i] ? particles.velocity[i].norm() : 0.0; });
+    report.maxFluidSpeed = maxFluidSpeed(particles);
     lap(times.correction, start);
     return report;
 }

@@ -33,10 +33,8 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
     time_ = std::make_unique<TimeControl>(controlDict, startTime_); // checks its keys now
     //- In-run probes every N steps (sampling/Sampler.hpp); 1 samples every step.
     const long sampleEvery = controlDict.getOrDefault<int>("sampleEvery", 1, positiveInteger());
-    const std::optional<double> maxSpeed =
-        controlDict.found("maxSpeed")
-            ? std::optional<double>(controlDict.get<double>("maxSpeed", positive()))
-            : std::nullopt;
+    // 0 (absent): derived from the walls' height below.
+    const double maxSpeed = controlDict.getOrDefault<double>("maxSpeed", 0.0, positive());
     controlDict.checkUnknownKeys();
 
     ParticleState state = readParticles(case_.particleFile(startTime_));
@@ -49,12 +47,11 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
     const Vector& g = step_->parameters().g;
     domain_ = domainOf(particles_, g);
     const double freeFall = std::sqrt(2 * g.norm() * domain_.wallHeight);
-    maxSpeed_ = maxSpeed.value_or(freeFall > 0 ? 10 * freeFall : 1e300);
+    maxSpeed_ = maxSpeed > 0 ? maxSpeed : freeFall > 0 ? 10 * freeFall : 1e300;
     sampler_ = std::make_unique<Sampler>(case_, startTime_, SamplerOptions{sampleEvery});
     step_->updateNumberDensity(particles_);
     // The first step's dt comes from the state read, exactly as if the run had gone on.
-    lastReport_.maxFluidSpeed = parallelMax(particles_.size(), [&](std::size_t i)
-    { return particles_.isFluid(i) ? particles_.velocity[i].norm() : 0.0; });
+    lastReport_.maxFluidSpeed = maxFluidSpeed(particles_);
     lastWrittenTime_ = startTime_;
     wallStart_ = wallClock();
 }
@@ -78,8 +75,7 @@ void Simulation::advance()
     {
         removedParticles_ += removed;
         // The next dt must not depend on particles that are gone (nor differ on a restart).
-        lastReport_.maxFluidSpeed = parallelMax(particles_.size(), [&](std::size_t i)
-        { return particles_.isFluid(i) ? particles_.velocity[i].norm() : 0.0; });
+        lastReport_.maxFluidSpeed = maxFluidSpeed(particles_);
     }
     time_->advance(lastDeltaT_);
     ++stepsRun_;
