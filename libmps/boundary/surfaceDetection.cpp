@@ -3,12 +3,22 @@
 
 #include "core/Parallel.hpp"
 
+#include <algorithm>
+
 namespace mps
 {
 const std::vector<std::string>& surfaceDetectionNames()
 {
-    static const std::vector<std::string> names{"numberDensity"};
+    static const std::vector<std::string> names{"numberDensity", "neighbourCount",
+                                                "distribution"};
     return names;
+}
+
+SurfaceDetection surfaceDetection(const std::string& name)
+{
+    const auto& names = surfaceDetectionNames();
+    const auto found = std::find(names.begin(), names.end(), name);
+    return static_cast<SurfaceDetection>(found == names.end() ? 0 : found - names.begin());
 }
 
 std::size_t detectSurface(const std::vector<Scalar>& n, Scalar beta, Scalar n0,
@@ -21,5 +31,24 @@ std::size_t detectSurface(const std::vector<Scalar>& n, Scalar beta, Scalar n0,
         isSurface[i] = candidate[i] && n[i] < threshold;
         return double(isSurface[i]);
     }));
+}
+
+std::size_t detectSurface(const SurfaceDetectionSettings& settings, const Particles& particles,
+                          const NeighbourList& neighbours, const MpsParameters& parameters,
+                          const std::vector<char>& candidate, std::vector<char>& isSurface)
+{
+    switch (settings.type)
+    {
+    case SurfaceDetection::neighbourCount:
+        return detectSurfaceByNeighbourCount(neighbours, settings.beta, parameters, candidate,
+                                             isSurface);
+    case SurfaceDetection::distribution:
+        return detectSurfaceByDistribution(particles, neighbours, settings.beta, settings.alpha,
+                                           parameters, candidate, isSurface);
+    case SurfaceDetection::numberDensity:
+        break;
+    }
+    return detectSurface(particles.numberDensity, settings.beta, parameters.reference.n0,
+                         candidate, isSurface);
 }
 } // namespace mps

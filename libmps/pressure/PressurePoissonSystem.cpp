@@ -25,11 +25,11 @@ void PressurePoissonSystem::setUnknowns(const std::vector<char>& isUnknown)
 
 void PressurePoissonSystem::assemble(const Particles& particles, const NeighbourList& neighbours,
                                      const std::vector<Scalar>& source,
-                                     const MpsParameters& parameters)
+                                     const MpsParameters& parameters, PressureLaplacian kind)
 {
     const std::size_t m = particleOf_.size();
     const Scalar re = parameters.reLaplacian;
-    const Scalar c = parameters.laplacianFactor();
+    const LaplacianCoefficient coefficient = laplacianCoefficient(kind, parameters);
     const auto inLaplacian = [&](const Neighbour& nb)
     { return nb.r < re && particles.type[nb.j] != ParticleType::dummy; };
 
@@ -66,7 +66,7 @@ void PressurePoissonSystem::assemble(const Particles& particles, const Neighbour
             {
                 continue;
             }
-            const double a = c * weight(nb.r, re);
+            const double a = coefficient(nb.r);
             diagonal += a;
             if (unknownOf_[nb.j] >= 0)
             {

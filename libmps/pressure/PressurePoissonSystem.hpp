@@ -6,13 +6,15 @@
 //  written as A P = b with A = -<lap>: for each unknown i (a fluid or first-layer wall particle
 //  that is not on the free surface)
 //      A_ii = c sum_j w_ij over fluid and wall neighbours j,   A_ij = -c w_ij for unknown j,
-//  with c = 2d/(lambda n0_lap) and w at re_lap. Free-surface neighbours carry P = 0 (Dirichlet)
+//  with c = 2d/(lambda n0_lap) and w at re_lap (or the higher-order Laplacian's c_HL re/r^3,
+//  `pressureLaplacian: higherOrder`, higherOrderLaplacian.hpp). Free-surface neighbours carry P = 0 (Dirichlet)
 //  and so appear on the diagonal only; dummy particles take no part. A is symmetric, and
 //  positive definite when every connected group of unknowns touches a Dirichlet particle
 //  (see groundIsolatedGroups). The matrix is assembled in parallel straight into compressed
 //  rows, with a pattern rebuilt every step because particles move.
 #include "neighbour/NeighbourList.hpp"
 #include "operators/MpsParameters.hpp"
+#include "operators/higherOrderLaplacian.hpp"
 #include "particles/Particles.hpp"
 
 #include <Eigen/SparseCore>
@@ -32,7 +34,8 @@ public:
 
     //- Assembles A and b; source[i] is the right-hand side of particle i (only unknowns used).
     void assemble(const Particles& particles, const NeighbourList& neighbours,
-                  const std::vector<Scalar>& source, const MpsParameters& parameters);
+                  const std::vector<Scalar>& source, const MpsParameters& parameters,
+                  PressureLaplacian kind = PressureLaplacian::standard);
 
     const SparseMatrix& matrix() const { return matrix_; }
     const Eigen::VectorXd& rhs() const { return rhs_; }

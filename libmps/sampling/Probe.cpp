@@ -11,6 +11,8 @@ std::unique_ptr<Probe> makeColumnHeight(const std::string& name, const Dictionar
 std::unique_ptr<Probe> makeWaterHeight(const std::string& name, const Dictionary& dict);
 std::unique_ptr<Probe> makePointPressure(const std::string& name, const Dictionary& dict);
 std::unique_ptr<Probe> makeWallForce(const std::string& name, const Dictionary& dict);
+std::unique_ptr<Probe> makeNumberDensityError(const std::string& name, const Dictionary& dict);
+std::unique_ptr<Probe> makeWallPenetration(const std::string& name, const Dictionary& dict);
 std::unique_ptr<Probe> makeEnergy(const std::string& name, const Dictionary& dict,
                                   const ProbeContext& context);
 
@@ -35,6 +37,8 @@ const std::map<std::string, Factory>& factories()
         {"pressure", plain(makePointPressure)},
         {"force", plain(makeWallForce)},
         {"energy", makeEnergy},
+        {"numberDensityError", plain(makeNumberDensityError)},
+        {"wallPenetration", plain(makeWallPenetration)},
     };
     return table;
 }
@@ -42,8 +46,9 @@ const std::map<std::string, Factory>& factories()
 
 const std::vector<std::string>& probeTypeNames()
 {
-    static const std::vector<std::string> names{"surgeFront", "columnHeight", "waterHeight",
-                                                "pressure",   "force",        "energy"};
+    static const std::vector<std::string> names{
+        "surgeFront", "columnHeight", "waterHeight",       "pressure",
+        "force",      "energy",       "numberDensityError", "wallPenetration"};
     return names;
 }
 

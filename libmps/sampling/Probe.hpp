@@ -10,6 +10,8 @@
 //      pressure      kernel-weighted pressure at points (walls included)        PointPressure.cpp
 //      force         pressure force on a group of wall particles                WallForce.cpp
 //      energy        kinetic and potential energy of the fluid                  Energy.cpp
+//      numberDensityError  |n - n0| / n0 of the fluid away from the surface      NumberDensityError.cpp
+//      wallPenetration     fluid particles that have gone into a wall            WallPenetration.cpp
 //  Every set also takes `timeFilter` (TimeFilter.hpp).
 #include "dictionary/Dictionary.hpp"
 #include "particles/Particles.hpp"

@@ -23,9 +23,12 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     s.sourceRelaxation = dict.getOrDefault<double>(
         "sourceRelaxation", 1.0,
         Check<double>{[](const double& a) { return a > 0 && a <= 1; }, "a number in (0, 1]"});
+    s.pressureLaplacian =
+        dict.getWordOrDefault("pressureLaplacian", "standard", pressureLaplacianNames());
     const Dictionary surface = dict.subDict("surfaceDetection");
     s.surfaceDetection = surface.getWord("type", surfaceDetectionNames());
     s.beta = surface.get<double>("beta", openInterval(0, 1));
+    s.alpha = surface.getOrDefault<double>("alpha", 0.9, openInterval(0, 1));
     s.xmpsEpsilon = dict.getOrDefault<double>(
         "xmpsEpsilon", 0.0, Check<double>{[](const double& e) { return e >= 0 && e < 1; },
                                           "a number in [0, 1)"});
@@ -42,6 +45,16 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     return s;
 }
 
+SourceTermSettings SchemeSettings::sourceTermSettings() const
+{
+    return {mps::sourceTerm(sourceTerm), mixedGamma, sourceRelaxation};
+}
+
+SurfaceDetectionSettings SchemeSettings::surfaceDetectionSettings() const
+{
+    return {mps::surfaceDetection(surfaceDetection), beta, alpha};
+}
+
 std::string SchemeSettings::summary() const
 {
     std::string text;
@@ -51,7 +64,10 @@ std::string SchemeSettings::summary() const
     text += format("    sourceTerm        %s", sourceTerm.c_str());
     text += sourceTerm == "mixed" ? format(", gamma %.3g", mixedGamma) : std::string();
     text += format(", relaxation %.3g\n", sourceRelaxation);
-    text += format("    surfaceDetection  %s, beta %.3g\n", surfaceDetection.c_str(), beta);
+    text += format("    pressureLaplacian %s\n", pressureLaplacian.c_str());
+    text += format("    surfaceDetection  %s, beta %.3g", surfaceDetection.c_str(), beta);
+    text += surfaceDetection == "distribution" ? format(", alpha %.3g\n", alpha)
+                                               : std::string("\n");
     text += xmpsEpsilon > 0 ? format("    velocity          XMPS, epsilon %.3g\n", xmpsEpsilon)
                             : std::string("    velocity          MPS (no XMPS smoothing)\n");
     text += format("    negativePressure  %s\n", clipNegativePressure ? "clip" : "keep");

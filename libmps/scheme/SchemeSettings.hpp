@@ -9,15 +9,19 @@
 //          gradient: 2.1        # re_grad
 //          laplacian: 4.0       # re_lap: viscosity and pressure Poisson equation
 //      gradient: pMin           # pMin (eq. 7) | symmetric (eq. 8)
-//      sourceTerm: numberDensity
+//      sourceTerm: numberDensity  # numberDensity | mixed | higherOrder | errorCompensating
+//      pressureLaplacian: standard  # standard | higherOrder (HL, higherOrderLaplacian.hpp)
 //      surfaceDetection:
-//          type: numberDensity
+//          type: numberDensity  # numberDensity | neighbourCount | distribution
 //          beta: 0.97
 //      xmpsEpsilon: 0.01        # XMPS velocity smoothing, eqs. (26)-(28); 0 = plain MPS
 //      negativePressure: keep   # keep | clip (set P < 0 to 0 before the gradient)
 #include "boundary/collision.hpp"
+#include "boundary/surfaceDetection.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "operators/higherOrderLaplacian.hpp"
 #include "operators/pressureGradient.hpp"
+#include "pressure/pressurePoissonSource.hpp"
 
 #include <string>
 
@@ -32,13 +36,17 @@ struct SchemeSettings
     std::string sourceTerm = "numberDensity";
     Scalar sourceRelaxation = 1; // scales the source term
     Scalar mixedGamma = 0.01;    // density-error weight of the mixed source term
+    std::string pressureLaplacian = "standard";
     std::string surfaceDetection = "numberDensity";
     Scalar beta = 0.97;
+    Scalar alpha = 0.9; // distribution surface detection: |F| / F_flat
     Scalar xmpsEpsilon = 0;
     bool clipNegativePressure = false;
     CollisionSettings collision;
 
     static SchemeSettings read(const Dictionary& dict);
+    SourceTermSettings sourceTermSettings() const;
+    SurfaceDetectionSettings surfaceDetectionSettings() const;
     //- One line per choice, for the solver's header.
     std::string summary() const;
 };

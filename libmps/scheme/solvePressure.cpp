@@ -4,7 +4,6 @@
 #include "boundary/surfaceDetection.hpp"
 #include "core/Parallel.hpp"
 #include "core/wallClock.hpp"
-#include "operators/divergence.hpp"
 #include "pressure/groundIsolatedGroups.hpp"
 #include "pressure/pressurePoissonSource.hpp"
 #include "scheme/SemiImplicitStep.hpp"
@@ -14,8 +13,8 @@ namespace mps
 {
 std::size_t SemiImplicitStep::detectSurface(const Particles& particles)
 {
-    return mps::detectSurface(particles.numberDensity, schemes_.beta, parameters_.reference.n0,
-                              isActive_, isSurface_);
+    return mps::detectSurface(schemes_.surfaceDetectionSettings(), particles, neighbours_,
+                              parameters_, isActive_, isSurface_);
 }
 
 StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, PhaseTimes& times)
@@ -26,28 +25,14 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     report.surfaceParticles = detectSurface(particles);
 
     isUnknown_.resize(n);
-    source_.resize(n);
-    const bool mixed = schemes_.sourceTerm == "mixed";
-    parallelFor(n, [&](std::size_t i)
-    {
-        isUnknown_[i] = isActive_[i] && !isSurface_[i];
-        if (!isUnknown_[i])
-        {
-            return;
-        }
-        const Scalar n = particles.numberDensity[i];
-        const Scalar n0 = parameters_.reference.n0;
-        const Scalar b =
-            mixed ? mixedPressurePoissonSource(divergence(i, particles.position, particles.velocity,
-                                                          neighbours_[i], parameters_),
-                                               n, n0, parameters_.rho, dt, schemes_.mixedGamma)
-                  : pressurePoissonSource(n, n0, parameters_.rho, dt);
-        source_[i] = schemes_.sourceRelaxation * b;
-    });
+    parallelFor(n, [&](std::size_t i) { isUnknown_[i] = isActive_[i] && !isSurface_[i]; });
+    pressurePoissonSource(schemes_.sourceTermSettings(), particles, neighbours_, isUnknown_,
+                          parameters_, dt, source_);
     report.groundedGroups =
         groundIsolatedGroups(particles, neighbours_, parameters_.reLaplacian, isUnknown_);
     system_.setUnknowns(isUnknown_);
-    system_.assemble(particles, neighbours_, source_, parameters_);
+    system_.assemble(particles, neighbours_, source_, parameters_,
+                     pressureLaplacian(schemes_.pressureLaplacian));
     report.unknowns = system_.unknownCount();
     system_.gather(particles.pressure, pressureUnknowns_);
     times.assembly += wallClock() - start;

@@ -60,5 +60,6 @@ TEST_P(ProbeDocumentation, ExampleParsesWithEveryKeyKnown)
 INSTANTIATE_TEST_SUITE_P(Probes, ProbeDocumentation,
                          ::testing::Values("SurgeFront.cpp", "ColumnHeight.cpp", "WaterHeight.cpp",
                                            "PointPressure.cpp", "WallForce.cpp", "Energy.cpp",
+                                           "NumberDensityError.cpp", "WallPenetration.cpp",
                                            "Sampler.hpp"));
 } // namespace mps::test
