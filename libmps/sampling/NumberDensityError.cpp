@@ -11,7 +11,8 @@
 //  "Away from the surface" is defined by the positions alone, so that neither compression nor
 //  rarefaction inside the fluid is excluded by the measure itself: space is cut into cubes
 //  (squares in 2D) of side 2 l0, which hold 2^d lattice points; a cube is full when it holds at
-//  least half of that, of any particle type (walls and dummies fill the cubes behind a wall);
+//  least three quarters of that (3 in 2D, 6 in 3D: a cube cut by a flat surface holds half),
+//  of any particle type (walls and dummies fill the cubes behind a wall);
 //  a fluid particle is interior when its cube and the 3^d - 1 cubes around it are full. A
 //  particle within about 2 l0 of a free surface, of a void of a cube or more, or of spray is
 //  not interior. Surface particles have n < n0 by construction and would mask the
@@ -59,7 +60,7 @@ public:
         {
             ++count_[index(cube(x))];
         }
-        full_ = 1 << (dimension_ - 1); // half of 2^d
+        full_ = 3 << (dimension_ - 2); // three quarters of 2^d
     }
 
     //- The cube of x and those around it are all full.

@@ -1,0 +1,318 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Runs the case-by-scheme matrix of the stability study and writes its table and plots.
+
+Each run is a case of makeCase.py with a scheme set of makeCase.SCHEMES, run with
+mpsParticleGen and mpsFoam on one thread (OMP_NUM_THREADS=1) in <work>/<case>-<schemes>[-fine],
+then measured from its log, its probe CSVs and its particles.vtu files:
+
+    ran        the run reached endTime (else: the time it stopped at, mpsFoam's physics fault)
+    lost       fluid particles removed for leaving the walls' box (mpsFoam's `removed`)
+    inWall     most fluid particles inside a wall at any sample (probe wallPenetration: nearer
+               a dummy than a wall particle)
+    dn max     max over time of max |n - n0| / n0 over interior fluid (probe numberDensityError:
+               n recomputed at the sampled positions; interior = the particle's 2 l0 cube and
+               its neighbours hold at least 3/4 of their lattice points)
+    dn rms     time mean of the interior RMS of (n - n0) / n0
+    p noise    standard deviation of the floor pressure probe `bottom` after removing its slow
+               part, a centred moving average over tau = 0.05 s (time-weighted: the running
+               integral of p differenced over the window); the first and last tau/2 are left out
+    E rise     largest rise of the fluid's total energy, max over t of E(t) - min_{s<=t} E(s),
+               in J (J/m in 2D) and as a percentage of the largest kinetic energy of the run
+    drift      still tank: max and median |x(t_end) - x(0)| / l0 over the fluid particles
+    period     sloshing: mean period of waterHeight left - right (upward zero crossings of its
+               deviation from the mean), against the linear theory (README)
+    wall s     wall time of mpsFoam as measured here (the machine is shared: ratios only)
+
+Results accumulate in results/results.json (a run already there is not rerun unless --rerun);
+every call rewrites results/stability.md and the PNG plots from all rows present.
+
+Examples:
+    stabilityMatrix.py --list
+    stabilityMatrix.py --cases sloshing wetBed --schemes tutorial HS ECS
+    stabilityMatrix.py --cases stillTank --schemes tutorial --fine
+    stabilityMatrix.py --report                  # table and plots only
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import makeCase  # noqa: E402
+import vtu  # noqa: E402
+
+RESULTS = HERE / "results"
+TAU = 0.05  # s, the window of the slow part of the pressure
+
+
+def binary(name: str) -> str:
+    build = Path(os.environ.get("MPS_BUILD_DIR", makeCase.ROOT / "build"))
+    candidate = build / "bin" / name
+    return str(candidate) if candidate.is_file() else name
+
+
+def csv(case: Path, name: str) -> tuple[list[str], np.ndarray]:
+    path = case / "postProcessing" / name / "0" / f"{name}.csv"
+    with path.open() as stream:
+        header = stream.readline().strip().split(",")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return header, data
+
+
+def pressure_noise(t: np.ndarray, p: np.ndarray, tau: float = TAU) -> float:
+    if len(t) < 3 or t[-1] - t[0] < 2 * tau:
+        return math.nan
+    integral = np.concatenate([[0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(t))])
+    inside = (t >= t[0] + tau / 2) & (t <= t[-1] - tau / 2)
+    slow = (np.interp(t[inside] + tau / 2, t, integral) -
+            np.interp(t[inside] - tau / 2, t, integral)) / tau
+    return float(np.std(p[inside] - slow))
+
+
+def largest_rise(e: np.ndarray) -> float:
+    return float(np.max(e - np.minimum.accumulate(e))) if len(e) else math.nan
+
+
+def period(t: np.ndarray, signal: np.ndarray) -> tuple[float, int]:
+    """Mean period from the upward zero crossings of signal - mean (linear interpolation)."""
+    s = signal - signal.mean()
+    up = np.where((s[:-1] < 0) & (s[1:] >= 0))[0]
+    crossings = t[up] - s[up] * (t[up + 1] - t[up]) / (s[up + 1] - s[up])
+    if len(crossings) < 2:
+        return math.nan, 0
+    return float((crossings[-1] - crossings[0]) / (len(crossings) - 1)), len(crossings) - 1
+
+
+def linear_sloshing_period(length: float, depth: float, g: float = makeCase.G) -> float:
+    k = math.pi / length
+    return 2 * math.pi / math.sqrt(g * k * math.tanh(k * depth))
+
+
+def time_folders(case: Path) -> list[Path]:
+    folders = [p for p in case.iterdir() if p.is_dir() and re.fullmatch(r"[0-9.eE+-]+", p.name)
+               and (p / "particles.vtu").exists()]
+    return sorted(folders, key=lambda p: float(p.name))
+
+
+def drift(case: Path, l0: float) -> tuple[float, float]:
+    folders = time_folders(case)
+    first, last = vtu.read(folders[0] / "particles.vtu"), vtu.read(folders[-1] / "particles.vtu")
+    start = {i: x for i, x, kind in zip(first["id"], first["position"], first["type"]) if kind == 0}
+    moved = np.array([np.linalg.norm(x - start[i]) / l0 for i, x, kind in
+                      zip(last["id"], last["position"], last["type"]) if kind == 0 and i in start])
+    return float(moved.max()), float(np.median(moved))
+
+
+def measure(case: Path, status: int, wall: float) -> dict:
+    text = (case / "case.txt").read_text()
+    info = dict(line.split(" ", 1) for line in text.splitlines())
+    l0, end = float(info["spacing"]), float(info["endTime"])
+    log = (case / "log.mpsFoam").read_text()
+    _, energy = csv(case, "energy")
+    t = energy[:, 0]
+    reached = float(t[-1])
+    removed = [int(m) for m in re.findall(r"removed = (\d+)", log)]
+    summary = re.search(r"^Removed\s+(\d+)", log, re.MULTILINE)
+    lost = int(summary.group(1)) if summary else (removed[-1] if removed else 0)
+    _, pen = csv(case, "wallPenetration")
+    _, dn = csv(case, "numberDensityError")
+    _, bottom = csv(case, "bottom")
+    row = {
+        "spacing": l0, "end_time": end, "reached": reached,
+        "ran": status == 0 and abs(reached - end) < 1e-6 * max(1, end),
+        "status": status, "lost": lost, "in_wall": int(pen[:, 1].max()),
+        "dn_max": float(dn[:, 1].max()), "dn_rms": float(dn[:, 2].mean()),
+        "p_noise": pressure_noise(bottom[:, 0], bottom[:, 1]),
+        "p_mean": float(bottom[:, 1].mean()),
+        "e_rise": largest_rise(energy[:, 3]), "ke_max": float(energy[:, 1].max()),
+        "wall_time": wall,
+        "steps": len(t) - 1,
+    }
+    if info["case"] == "stillTank" and time_folders(case):
+        row["drift_max"], row["drift_median"] = drift(case, l0)
+    if info["case"] == "sloshing":
+        header, heights = csv(case, "waterHeight")
+        T, periods = period(heights[:, 0], heights[:, 1] - heights[:, 2])
+        slosh = eval(info["sloshing"])  # the dict makeCase wrote
+        row.update(period=T, periods=periods,
+                   period_theory=linear_sloshing_period(slosh["length"] - l0, slosh["depth"]))
+    return row
+
+
+def run(case_name: str, scheme: str, fine: bool, work: Path, end_time: float | None) -> dict:
+    name = f"{case_name}-{scheme}" + ("-fine" if fine else "")
+    case = makeCase.make(case_name, work / name, fine, scheme, end_time)
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
+    wall, status = 0.0, 0
+    for app in ("mpsParticleGen", "mpsFoam"):
+        with (case / f"log.{app}").open("w") as stream:
+            start = time.monotonic()
+            status = subprocess.run([binary(app), "-case", str(case)], stdout=stream,
+                                    stderr=subprocess.STDOUT, env=env).returncode
+            wall = time.monotonic() - start
+        if status != 0 and app == "mpsParticleGen":
+            raise RuntimeError(f"mpsParticleGen failed in {case}: see its log")
+    row = measure(case, status, wall)
+    row.update(name=name, case=case_name, schemes=scheme, fine=fine)
+    return row
+
+
+# --- report -------------------------------------------------------------------------------
+
+def num(value, digits=3, scale=1.0) -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "-"
+    return f"{value * scale:.{digits}g}"
+
+
+def markdown(rows: list[dict]) -> str:
+    lines = ["| case | l0 (m) | schemes | ran to end | lost | in wall | max dn | mean rms dn | "
+             "p noise (Pa) | mean p (Pa) | E rise (J) | E rise / KE max | drift max / median (l0) "
+             "| period (s) / theory | steps | wall s |",
+             "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---:|---:|"]
+    for r in rows:
+        ran = "yes" if r["ran"] else f"**no**, stopped at {r['reached']:.3g} s"
+        drift_text = (f"{r['drift_max']:.2f} / {r['drift_median']:.2f}" if "drift_max" in r
+                      else "")
+        period_text = (f"{r['period']:.4f} / {r['period_theory']:.4f} "
+                       f"({100 * (r['period'] / r['period_theory'] - 1):+.1f} %, "
+                       f"{r['periods']} periods)" if r.get("periods") else "")
+        lines.append(
+            f"| {r['case']} | {r['spacing']:.4g} | {r['schemes']} | {ran} | {r['lost']} | "
+            f"{r['in_wall']} | {num(r['dn_max'])} | {num(r['dn_rms'])} | {num(r['p_noise'])} | "
+            f"{num(r['p_mean'])} | {num(r['e_rise'])} | "
+            f"{num(r['e_rise'] / r['ke_max'] if r['ke_max'] > 0 else math.nan, 2, 100)} % | "
+            f"{drift_text} | {period_text} | {r['steps']} | {r['wall_time']:.0f} |")
+    return "\n".join(lines) + "\n"
+
+
+def plots(rows: list[dict]) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cases = list(dict.fromkeys(r["case"] + (" fine" if r["fine"] else "") for r in rows))
+    schemes = list(dict.fromkeys(r["schemes"] for r in rows))
+    metrics = [("p_noise", "floor pressure noise (Pa)", True),
+               ("e_rise", "largest rise of total energy (J or J/m)", True),
+               ("dn_max", "max |n - n0| / n0, interior fluid", True),
+               ("in_wall", "most fluid particles in a wall", False)]
+    figure, panels = plt.subplots(len(metrics), 1, figsize=(12, 3.2 * len(metrics)),
+                                  constrained_layout=True)
+    width = 0.8 / max(1, len(schemes))
+    for axes, (key, label, log) in zip(panels, metrics):
+        for s, scheme in enumerate(schemes):
+            xs, ys, failed = [], [], []
+            for c, case in enumerate(cases):
+                for r in rows:
+                    if (r["schemes"] == scheme and r["case"] + (" fine" if r["fine"] else "") == case
+                            and math.isfinite(r[key]) and (r[key] > 0 or not log)):
+                        xs.append(c + (s - len(schemes) / 2 + 0.5) * width)
+                        ys.append(r[key])
+                        failed.append(not r["ran"])
+            bars = axes.bar(xs, ys, width, label=scheme, color=f"C{s}")
+            for bar, bad in zip(bars, failed):
+                if bad:
+                    bar.set_hatch("//")
+                    bar.set_edgecolor("k")
+        axes.set_xticks(range(len(cases)), cases)
+        axes.set_ylabel(label, fontsize="small")
+        if log and any(bar.get_height() > 0 for bar in axes.patches):
+            axes.set_yscale("log")
+        axes.grid(True, axis="y", linewidth=0.4, alpha=0.6)
+    panels[0].legend(ncol=min(len(schemes), 5), fontsize="small")
+    panels[0].set_title("stability matrix (hatched: the run stopped before its end)")
+    figure.savefig(RESULTS / "stability.png", dpi=120)
+    plt.close(figure)
+
+
+def sloshing_plot(work: Path, rows: list[dict]) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(figsize=(10, 4), constrained_layout=True)
+    drawn = False
+    for r in rows:
+        case = work / r["name"]
+        if r["case"] != "sloshing" or not case.exists():
+            continue
+        _, h = csv(case, "waterHeight")
+        axes.plot(h[:, 0], h[:, 1] - h[:, 2], label=f"{r['schemes']}{' fine' if r['fine'] else ''}",
+                  linewidth=0.8)
+        drawn = True
+    if not drawn:
+        plt.close(figure)
+        return
+    T = next(r["period_theory"] for r in rows if r["case"] == "sloshing")
+    for k in range(1, 8):
+        axes.axvline(k * T, color="k", linewidth=0.4, linestyle=":")
+    axes.set_xlabel("t (s); dotted: multiples of the linear-theory period")
+    axes.set_ylabel("waterHeight left - right (m)")
+    axes.legend(fontsize="small", ncol=3)
+    figure.savefig(RESULTS / "sloshing.png", dpi=120)
+    plt.close(figure)
+
+
+def report(rows: list[dict], work: Path) -> None:
+    RESULTS.mkdir(exist_ok=True)
+    order = {name: k for k, name in enumerate(makeCase.CASES)}
+    rows.sort(key=lambda r: (order[r["case"]], r["fine"], list(makeCase.SCHEMES).index(
+        r["schemes"])))
+    (RESULTS / "stability.md").write_text(
+        "Written by stabilityMatrix.py (columns: its docstring and README.md). One thread per "
+        "run on the shared 2-core machine.\n\n" + markdown(rows))
+    plots(rows)
+    sloshing_plot(work, rows)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cases", nargs="+", default=list(makeCase.CASES),
+                        choices=list(makeCase.CASES))
+    parser.add_argument("--schemes", nargs="+", default=list(makeCase.SCHEMES),
+                        choices=list(makeCase.SCHEMES))
+    parser.add_argument("--fine", action="store_true", help="the finer spacing of each case")
+    parser.add_argument("--end-time", type=float, help="override every case's end time")
+    parser.add_argument("--work", type=Path, default=HERE / "run", help="run folders")
+    parser.add_argument("--rerun", action="store_true")
+    parser.add_argument("--report", action="store_true", help="only rewrite table and plots")
+    parser.add_argument("--list", action="store_true")
+    args = parser.parse_args(argv)
+    if args.list:
+        return makeCase.main(["--list"])
+    RESULTS.mkdir(exist_ok=True)
+    store = RESULTS / "results.json"
+    rows = json.loads(store.read_text()) if store.exists() else []
+    if not args.report:
+        for case in args.cases:
+            for scheme in args.schemes:
+                name = f"{case}-{scheme}" + ("-fine" if args.fine else "")
+                if any(r["name"] == name for r in rows) and not args.rerun:
+                    continue
+                print(f"running {name}", flush=True)
+                row = run(case, scheme, args.fine, args.work, args.end_time)
+                rows = [r for r in rows if r["name"] != name] + [row]
+                store.write_text(json.dumps(rows, indent=1))
+                print(f"  ran {row['ran']} reached {row['reached']:.4g} s, "
+                      f"wall {row['wall_time']:.0f} s", flush=True)
+                report(rows, args.work)
+    report(rows, args.work)
+    print(RESULTS / "stability.md")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
