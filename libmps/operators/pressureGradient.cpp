@@ -2,6 +2,7 @@
 #include "operators/pressureGradient.hpp"
 
 #include "core/Error.hpp"
+#include "operators/correctedPressureGradient.hpp"
 #include "kernel/weight.hpp"
 
 #include <algorithm>
@@ -10,7 +11,7 @@ namespace mps
 {
 const std::vector<std::string>& gradientVariantNames()
 {
-    static const std::vector<std::string> names{"pMin", "symmetric"};
+    static const std::vector<std::string> names{"pMin", "symmetric", "corrected"};
     return names;
 }
 
@@ -19,6 +20,10 @@ GradientVariant gradientVariant(const std::string& name)
     if (name == "symmetric")
     {
         return GradientVariant::symmetric;
+    }
+    if (name == "corrected")
+    {
+        return GradientVariant::corrected;
     }
     if (name != "pMin")
     {
@@ -29,13 +34,23 @@ GradientVariant gradientVariant(const std::string& name)
 
 const char* name(GradientVariant variant)
 {
-    return variant == GradientVariant::pMin ? "pMin" : "symmetric";
+    switch (variant)
+    {
+    case GradientVariant::pMin: return "pMin";
+    case GradientVariant::symmetric: return "symmetric";
+    case GradientVariant::corrected: return "corrected";
+    }
+    return "pMin";
 }
 
 Vector pressureGradient(std::size_t i, const Particles& particles,
                         std::span<const Neighbour> neighbours, const MpsParameters& parameters,
                         GradientVariant variant)
 {
+    if (variant == GradientVariant::corrected)
+    {
+        return correctedPressureGradient(i, particles, neighbours, parameters);
+    }
     const Scalar re = parameters.reGradient;
     const std::vector<Scalar>& p = particles.pressure;
     const auto carriesPressure = [&](std::uint32_t j)

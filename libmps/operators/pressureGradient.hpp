@@ -7,11 +7,16 @@
 //              Pmin_i = min(P_i, min_j P_j): every pair repels, which is stable.
 //    symmetric Zhang & Wan 2011 eq. (8): (P_j + P_i) in place of (P_j - Pmin_i); the pair
 //              force is antisymmetric, so momentum is conserved.
-//  Both use re = re_grad and n0 at re_grad, and sum over fluid and wall particles (dummy
+//    corrected eq. (8)'s pair sum with (P_j - P_i), multiplied by the inverse of the local
+//              moment matrix (the corrective matrix of Randles & Libersky 1996, used in MPS
+//              by Khayyer & Gotoh 2011, J. Comput. Phys. 230, 3093): exact for a linear
+//              pressure on any particle arrangement, so a hydrostatic pressure balances
+//              gravity wherever the particles sit (correctedPressureGradient.hpp).
+//  All use re = re_grad and n0 at re_grad, and sum over fluid and wall particles (dummy
 //  particles carry no pressure).
 //
 //  Example (system/mpsSchemes)
-//      gradient: pMin        # pMin | symmetric
+//      gradient: pMin        # pMin | symmetric | corrected
 #include "neighbour/NeighbourList.hpp"
 #include "operators/MpsParameters.hpp"
 #include "particles/Particles.hpp"
@@ -24,7 +29,8 @@ namespace mps
 enum class GradientVariant
 {
     pMin,
-    symmetric
+    symmetric,
+    corrected
 };
 
 const std::vector<std::string>& gradientVariantNames();

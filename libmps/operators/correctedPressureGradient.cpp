@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "operators/correctedPressureGradient.hpp"
+
+#include "kernel/weight.hpp"
+#include "operators/pressureGradient.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+
+namespace mps
+{
+Vector correctedPressureGradient(std::size_t i, const Particles& particles,
+                                 std::span<const Neighbour> neighbours,
+                                 const MpsParameters& parameters)
+{
+    const Scalar re = parameters.reGradient;
+    const std::vector<Scalar>& p = particles.pressure;
+    const Vector xi = particles.position[i];
+    Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
+    Vector sum = Vector::Zero();
+    Vector asymmetry = Vector::Zero();
+    Scalar pMin = p[i];
+    for (const Neighbour& nb : neighbours)
+    {
+        if (nb.r >= re || particles.type[nb.j] == ParticleType::dummy ||
+            nb.r < minimumDistanceRatio * re)
+        {
+            continue;
+        }
+        const Vector rij = particles.position[nb.j] - xi;
+        const Scalar w = weight(nb.r, re) / (nb.r * nb.r);
+        moment += w * rij * rij.transpose();
+        sum += (p[nb.j] - p[i]) * w * rij;
+        asymmetry += w * rij;
+        pMin = std::min(pMin, p[nb.j]);
+    }
+    const Scalar n0 = parameters.reference.n0Gradient;
+    moment /= n0;
+    sum /= n0;
+    if (parameters.dimension == 2)
+    {
+        moment(2, 2) = 1; // no z: keep the matrix invertible without touching x-y
+    }
+    const Scalar fullEigenvalue = Scalar(1) / parameters.dimension;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(moment, Eigen::EigenvaluesOnly); // closed form for 3x3: cheap
+    if (eigen.eigenvalues().minCoeff() < correctedGradientMinEigenvalueRatio * fullEigenvalue)
+    {
+        return pressureGradient(i, particles, neighbours, parameters, GradientVariant::pMin);
+    }
+    // Eq. (7) = d/n0 sum (P_j - P_i) w r/r^2 + (P_i - Pmin_i) d/n0 sum w r/r^2: the first part
+    // is the (here corrected) gradient, the second a repulsion from crowded sides that keeps
+    // pairs apart; it vanishes on a regular lattice and is kept.
+    const Vector repulsion = (p[i] - pMin) * parameters.dimension / n0 * asymmetry;
+    return moment.ldlt().solve(sum) + repulsion;
+}
+} // namespace mps

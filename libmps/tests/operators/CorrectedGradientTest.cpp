@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//- The corrected gradient (operators/correctedPressureGradient.hpp) is exact for a linear
+//  pressure on a disordered arrangement, where eqs. (7) and (8) are not, and falls back to
+//  eq. (7) where the neighbourhood is too sparse to invert the moment matrix.
+#include "LatticeFixture.hpp"
+
+#include "operators/pressureGradient.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+using mps::Vector;
+
+//- Moves every particle of the lattice by up to `amplitude` l0 per coordinate, in a pattern
+//  that is odd about the centre (the particle at -x moves by minus the move of the one at x):
+//  the moment matrix of the centre is no longer n0/d I, but sum w r / r^2 stays zero, so the
+//  repulsion part of eq. (7) vanishes and only the correction is tested. Then it rebuilds the
+//  neighbour list and sets P = 1000 + slope . x.
+void disorder(mps::test::Lattice& lattice, double amplitude, const Vector& slope)
+{
+    auto& p = lattice.particles;
+    const double l0 = lattice.parameters.l0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const Vector k = p.position[i] / l0; // lattice indices
+        Vector move(std::sin(k[0] + 2 * k[1] + 3 * k[2]), std::sin(2 * k[0] - k[1] + k[2]),
+                    std::sin(k[0] + k[1] - 2 * k[2]));
+        if (p.dimension == 2)
+        {
+            move[2] = 0;
+        }
+        p.position[i] += amplitude * l0 * move;
+        p.pressure[i] = 1000.0 + slope.dot(p.position[i]);
+    }
+    const auto& parameters = lattice.parameters;
+    lattice.cells.build(p.position, parameters.largestRadius(), parameters.dimension);
+    lattice.neighbours.build(p.position, lattice.cells, parameters.largestRadius(),
+                             std::vector<char>(p.size(), 1));
+}
+
+class CorrectedGradient : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(CorrectedGradient, exactForLinearFieldOnDisorderedParticles)
+{
+    const int d = GetParam();
+    mps::test::Lattice lattice(d, 5, 0.01, 2.1, 2.1, 2.1);
+    const Vector slope = d == 3 ? Vector(3.0e3, -2.0e3, 9.8e3) : Vector(3.0e3, 9.8e3, 0.0);
+    disorder(lattice, 0.2, slope);
+    const auto& nbs = lattice.neighbours[lattice.centre];
+    const auto gradient = [&](mps::GradientVariant variant)
+    { return mps::pressureGradient(lattice.centre, lattice.particles, nbs, lattice.parameters,
+                                   variant); };
+    const Vector corrected = gradient(mps::GradientVariant::corrected);
+    EXPECT_LT((corrected - slope).norm(), 1e-9 * slope.norm()) << corrected.transpose();
+    // The uncorrected forms are off by several per cent here: the correction is what makes
+    // the difference, not the test arrangement.
+    const Vector symmetricError = gradient(mps::GradientVariant::symmetric) - slope;
+    EXPECT_GT(symmetricError.norm(), 0.01 * slope.norm());
+}
+
+TEST_P(CorrectedGradient, sparseNeighbourhoodFallsBackToPMin)
+{
+    // A particle at the end of a row of three (spray): the moment matrix has rank 1 and cannot
+    // be inverted, so the gradient is eq. (7)'s.
+    const int d = GetParam();
+    mps::test::Lattice lattice(d, 0, 0.01, 2.1, 2.1, 2.1);
+    auto& p = lattice.particles;
+    p.add(Vector(0.01, 0, 0), mps::ParticleType::fluid);
+    p.add(Vector(0.02, 0, 0), mps::ParticleType::fluid);
+    p.pressure = {500.0, 800.0, 650.0};
+    const auto& parameters = lattice.parameters;
+    lattice.cells.build(p.position, parameters.largestRadius(), d);
+    lattice.neighbours.build(p.position, lattice.cells, parameters.largestRadius(),
+                             std::vector<char>(p.size(), 1));
+    const auto& nbs = lattice.neighbours[0];
+    ASSERT_EQ(nbs.size(), 2u);
+    const Vector corrected = mps::pressureGradient(0, p, nbs, parameters,
+                                                   mps::GradientVariant::corrected);
+    const Vector pMin = mps::pressureGradient(0, p, nbs, parameters,
+                                              mps::GradientVariant::pMin);
+    EXPECT_GT(pMin.norm(), 0.0);
+    EXPECT_LT((corrected - pMin).norm(), 1e-12 * pMin.norm());
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, CorrectedGradient, ::testing::Values(2, 3));
+} // namespace
