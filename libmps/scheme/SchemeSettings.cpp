@@ -42,6 +42,18 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
             "restitution",
             Check<double>{[](const double& e) { return e >= 0 && e <= 1; }, "a number in [0, 1]"});
     }
+    if (const auto shifting = dict.optionalSubDict("shifting"))
+    {
+        s.shifting.enabled = true;
+        // Lind et al. (2012) find A = 1 to 6 stable; 0 < A <= 10 allows for coarser lattices.
+        s.shifting.coefficient =
+            shifting->getOrDefault<double>("coefficient", s.shifting.coefficient,
+                                           Check<double>{[](const double& a)
+                                                         { return a > 0 && a <= 10; },
+                                                         "a number in (0, 10]"});
+        s.shifting.maxShift =
+            shifting->getOrDefault<double>("maxShift", s.shifting.maxShift, openInterval(0, 1));
+    }
     return s;
 }
 
@@ -74,6 +86,9 @@ std::string SchemeSettings::summary() const
     text += collision.enabled ? format("    collision         distance %.3g l0, restitution %.3g\n",
                                        collision.distance, collision.restitution)
                               : std::string("    collision         off\n");
+    text += shifting.enabled ? format("    shifting          coefficient %.3g, maxShift %.3g l0\n",
+                                      shifting.coefficient, shifting.maxShift)
+                             : std::string("    shifting          off\n");
     return text;
 }
 } // namespace mps

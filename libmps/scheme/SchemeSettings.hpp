@@ -16,12 +16,16 @@
 //          beta: 0.97
 //      xmpsEpsilon: 0.01        # XMPS velocity smoothing, eqs. (26)-(28); 0 = plain MPS
 //      negativePressure: keep   # keep | clip (set P < 0 to 0 before the gradient)
+//      shifting:                # optional: particle shifting (particleShifting.hpp)
+//          coefficient: 2
+//          maxShift: 0.2
 #include "boundary/collision.hpp"
 #include "boundary/surfaceDetection.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "operators/higherOrderLaplacian.hpp"
 #include "operators/pressureGradient.hpp"
 #include "pressure/pressurePoissonSource.hpp"
+#include "scheme/particleShifting.hpp"
 
 #include <string>
 
@@ -43,6 +47,7 @@ struct SchemeSettings
     Scalar xmpsEpsilon = 0;
     bool clipNegativePressure = false;
     CollisionSettings collision;
+    ShiftingSettings shifting;
 
     static SchemeSettings read(const Dictionary& dict);
     SourceTermSettings sourceTermSettings() const;

@@ -5,6 +5,7 @@
 #include "core/Parallel.hpp"
 #include "core/wallClock.hpp"
 #include "operators/numberDensity.hpp"
+#include "scheme/particleShifting.hpp"
 
 
 namespace mps
@@ -52,6 +53,10 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
     start = wallClock();
 
     correct(particles, dt); // step 5
+    if (schemes_.shifting.enabled)
+    {
+        shift(particles, dt);
+    }
     report.maxFluidSpeed = maxFluidSpeed(particles);
     lap(times.correction, start);
     return report;
@@ -94,6 +99,18 @@ void SemiImplicitStep::markActiveRows(Particles& particles)
             particles.numberDensity[i] = 0;
         }
     });
+}
+
+//- Particle shifting of the fluid particles inside the fluid, from the positions r^{n+1} (the
+//  pairs found at r* are kept; their distances are brought up to date).
+void SemiImplicitStep::shift(Particles& particles, Scalar dt)
+{
+    neighbours_.updateDistances(particles.position);
+    isShifted_.resize(particles.size());
+    parallelFor(particles.size(), [&](std::size_t i)
+                { isShifted_[i] = isFluid_[i] && !isSurface_[i]; });
+    shiftParticles(particles, neighbours_, isShifted_, schemes_.shifting, parameters_, dt,
+                   velocityWork_);
 }
 
 void SemiImplicitStep::findNeighbours(const Particles& particles, const std::vector<char>& rows)

@@ -8,6 +8,7 @@
 //    4. pressure      A P^{n+1} = b, A = -<lap>, b from the source term
 //    5. correct       u^{n+1} = u* - dt/rho <grad P^{n+1}>  (+ XMPS smoothing, eqs. 26-28)
 //                     r^{n+1} = r^n + dt u^{n+1}
+//    (optional) particle shifting of r^{n+1} (particleShifting.hpp)
 //  Wall and dummy particles stay fixed with zero velocity (no-slip in the viscous term).
 //  Particles are reordered by neighbour cell at the start of each step.
 #include "neighbour/CellList.hpp"
@@ -71,6 +72,7 @@ private:
     StepReport solvePressure(Particles& particles, Scalar dt, PhaseTimes& times);
     void correct(Particles& particles, Scalar dt);
     void smoothVelocity(Particles& particles); // XMPS
+    void shift(Particles& particles, Scalar dt); // particle shifting, after step 5
 
     MpsParameters parameters_;
     SchemeSettings schemes_;
@@ -85,6 +87,7 @@ private:
     std::vector<char> isActive_; // fluid, and walls with fluid in reach: the rows of a step
     std::vector<char> isSurface_;
     std::vector<char> isUnknown_;
+    std::vector<char> isShifted_;
     std::vector<Scalar> source_;
     std::vector<Vector> positionOld_;
     std::vector<Vector> velocityWork_;
