@@ -40,6 +40,17 @@ void countsYaml(std::ostream& out, const RegionCount& region, const std::string&
     }
 }
 
+void droppedYaml(std::ostream& out, const RegionCount& region, const std::string& indent)
+{
+    if (region.kind == "wall")
+    {
+        out << indent << "onSurface: " << region.onSurface << '\n';
+        return;
+    }
+    out << indent << "droppedInWalls: " << region.droppedInWalls << '\n';
+    out << indent << "droppedNearWalls: " << region.droppedNearWalls << '\n';
+}
+
 std::string tableRow(const std::string& name, const std::string& kind, const RegionCount& r)
 {
     return format("%-20s %-6s %10zu %10zu %10zu %10zu\n", name.c_str(), kind.c_str(),
@@ -73,6 +84,21 @@ std::string reportText(const GenerationReport& report)
         out << tableRow(region.name, region.kind, region);
     }
     out << tableRow("all", "", report.all()) << '\n';
+    for (const auto& region : report.regions)
+    {
+        if (region.kind == "fluid" && region.droppedInWalls + region.droppedNearWalls > 0)
+        {
+            out << format("Fluid '%s': dropped %zu lattice points in walls and %zu closer to a "
+                          "wall than its clearance\n",
+                          region.name.c_str(), region.droppedInWalls, region.droppedNearWalls);
+        }
+        if (region.kind == "wall" && region.onSurface > 0)
+        {
+            out << format("Wall '%s': %zu of its wall particles stand on its surface in place "
+                          "of dropped fluid points\n",
+                          region.name.c_str(), region.onSurface);
+        }
+    }
     out << "Bounding box: (" << vectorText(report.boundsMin, report.dimension, " ") << ") to ("
         << vectorText(report.boundsMax, report.dimension, " ") << ") m\n";
     for (const auto& warning : report.warnings)
@@ -99,6 +125,7 @@ std::string reportYaml(const GenerationReport& report)
         out << "  - name: " << quoted(region.name) << '\n';
         out << "    kind: " << region.kind << '\n';
         countsYaml(out, region, "    ");
+        droppedYaml(out, region, "    ");
     }
     out << "warnings:" << (report.warnings.empty() ? " []\n" : "\n");
     for (const auto& warning : report.warnings)

@@ -17,6 +17,18 @@
 //        - name: 'tank'
 //          kind: wall
 //          particles: 56295
+//          fluid: 0
+//          wall: 17701
+//          dummy: 38594
+//          onSurface: 0        # wall particles put on a curved surface (SurfaceGeometry.hpp)
+//        - name: 'column'
+//          kind: fluid
+//          particles: 15200
+//          fluid: 15200
+//          wall: 0
+//          dummy: 0
+//          droppedInWalls: 2881  # the box's points on the tank's wall planes
+//          droppedNearWalls: 0   # fluid-side points within a wall's clearance
 #include "core/Types.hpp"
 #include "particles/ParticleType.hpp"
 
@@ -35,6 +47,14 @@ struct RegionCount
     std::string name;
     std::string kind; // "wall" (an entry of walls) or "fluid" (an entry of fluid)
     TypeCount count{0, 0, 0};
+    //- A fluid region's lattice points that are no fluid particle: taken by a wall (in its
+    //  solid or on its particle layers), or on the fluid side but closer to a wall's surface
+    //  than its clearance (a wall particle on the surface stands in for each of those).
+    std::size_t droppedInWalls = 0;
+    std::size_t droppedNearWalls = 0;
+    //- A wall's particles put on its surface in place of fluid points within its clearance
+    //  (included in count).
+    std::size_t onSurface = 0;
 
     std::size_t total() const { return count[0] + count[1] + count[2]; }
     std::size_t& operator[](ParticleType t) { return count[static_cast<int>(t)]; }

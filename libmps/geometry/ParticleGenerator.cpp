@@ -112,9 +112,11 @@ void ParticleGenerator::addWall(std::size_t w, Claims& claims, GeneratedParticle
             claims.particle.try_emplace(Lattice::pack(index), particles.size());
         if (isNew)
         {
-            particles.add(lattice_.point(index), type);
+            const auto onSurface = wall.surfaceParticle(index);
+            particles.add(onSurface ? *onSurface : lattice_.point(index), type);
             claims.region.push_back(r);
             ++regions[r][type];
+            regions[r].onSurface += onSurface ? 1 : 0;
             return;
         }
         ++shared;
@@ -146,6 +148,13 @@ bool ParticleGenerator::fluidMayTake(const LatticeIndex& index) const
                        [&](const auto& wall) { return wall->layerOf(index) < 0; });
 }
 
+bool ParticleGenerator::nearWall(const LatticeIndex& index) const
+{
+    // Near, not in: no wall takes the point as a particle on its lattice place.
+    return std::none_of(walls_.begin(), walls_.end(), [&](const auto& wall)
+                        { return wall->layerOf(index) >= 0 && !wall->surfaceParticle(index); });
+}
+
 void ParticleGenerator::addFluid(std::size_t f, Claims& claims, GeneratedParticles& result) const
 {
     const FluidRegion& fluid = *fluid_[f];
@@ -157,8 +166,13 @@ void ParticleGenerator::addFluid(std::size_t f, Claims& claims, GeneratedParticl
     std::size_t shared = 0;
     Lattice::forEach(bounds, [&](const LatticeIndex& index)
     {
-        if (!fluid.contains(index) || !fluidMayTake(index))
+        if (!fluid.contains(index))
         {
+            return;
+        }
+        if (!fluidMayTake(index))
+        {
+            ++(nearWall(index) ? regions[r].droppedNearWalls : regions[r].droppedInWalls);
             return;
         }
         if (claims.particle.try_emplace(Lattice::pack(index), particles.size()).second)

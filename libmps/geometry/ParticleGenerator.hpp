@@ -7,7 +7,9 @@
 //  - a point claimed by several walls keeps the place of the first, but is a `wall` particle
 //    if any of them puts it on layer 0 (wall beats dummy);
 //  - a fluid point is a point of a fluid region that no wall takes as a particle and that
-//    every wall leaves on its fluid side: inside the tank, outside any obstacle's solid.
+//    every wall leaves on its fluid side: inside the tank, outside any obstacle's solid, and
+//    not within a surface wall's clearance of its surface. The other points of the region are
+//    dropped and counted in the report (droppedInWalls, droppedNearWalls).
 //  Particles come walls first, region by region in lattice order (i fastest, then j, then k),
 //  then fluid in the same way, with ids 0..N-1, so the same dictionary always gives the same
 //  file. Every key is read and checked before any particle is made; unknown keys are errors.
@@ -64,6 +66,9 @@ private:
     void addWall(std::size_t w, Claims& claims, GeneratedParticles& result) const;
     void addFluid(std::size_t f, Claims& claims, GeneratedParticles& result) const;
     bool fluidMayTake(const LatticeIndex& index) const;
+    //- Of a point that fluid may not take: is it only within walls' clearances (not a lattice
+    //  particle of any wall)?
+    bool nearWall(const LatticeIndex& index) const;
 
     Lattice lattice_;
     std::vector<std::unique_ptr<WallGeometry>> walls_;

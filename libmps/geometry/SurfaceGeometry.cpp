@@ -127,8 +127,9 @@ SurfaceWall::SurfaceWall(const Dictionary& dict, const Lattice& lattice)
     : WallGeometry(dict),
       tank_(dict.getWord("solid", {"outside", "inside"}) == "outside"),
       clearance_(dict.getOrDefault<double>(
-          "clearance", 0.25,
-          Check<double>{[](const double& c) { return c >= 0 && c < 1; }, "a number in [0, 1)"})),
+          "clearance", 0.1,
+          Check<double>{[](const double& c) { return c >= 0 && c <= 0.5; },
+                        "a number in [0, 0.5]"})),
       open_(readOpenFaces(dict))
 {
     requireThreeDimensions(dict, lattice);
@@ -164,7 +165,9 @@ void SurfaceWall::classify(const Lattice& lattice)
 
     const SurfaceLattice sampled(surface_, lattice, grid_);
     const auto inside = sampled.inside();
-    const auto wallDistance = sampled.distance(wallTriangle, (layers() + 1) * l0);
+    // Exact up to the deepest particle layer; points farther away are all alike (beyond, or
+    // fluid side).
+    const auto wallDistance = sampled.distance(wallTriangle, layers() * l0);
     const auto openDistance = sampled.distance(openTriangle, 2 * onSurface * l0);
 
     const auto pastOpenFace = [&](const Vector& x)
@@ -182,6 +185,7 @@ void SurfaceWall::classify(const Lattice& lattice)
     };
 
     layer_.assign(inside.size(), fluidSide);
+    std::vector<LatticeIndex> tooClose;
     Lattice::forEach(grid_, [&](const LatticeIndex& index)
     {
         const std::size_t at = sampled.offset(index);
@@ -195,7 +199,11 @@ void SurfaceWall::classify(const Lattice& lattice)
         }
         else if (!solidSide)
         {
-            layer = d < clearance_ ? 0 : fluidSide;
+            if (d < clearance_)
+            {
+                layer = 0;
+                tooClose.push_back(index);
+            }
         }
         else if (pastOpenFace(lattice.point(index)) || d + onSurface >= layers())
         {
@@ -206,6 +214,20 @@ void SurfaceWall::classify(const Lattice& lattice)
             layer = static_cast<int>(std::floor(d + onSurface));
         }
     });
+    // The Euclidean distance is at most sqrt(3) times the max-norm distance.
+    const auto feet =
+        sampled.nearestPoints(wallTriangle, tooClose, std::sqrt(3.0) * clearance_ * l0);
+    for (std::size_t p = 0; p < tooClose.size(); ++p)
+    {
+        surfaceParticle_.emplace(sampled.offset(tooClose[p]), feet[p]);
+    }
+}
+
+std::size_t SurfaceWall::offset(const LatticeIndex& index) const
+{
+    return (static_cast<std::size_t>(index[2] - grid_.lo[2]) * (grid_.hi[1] - grid_.lo[1] + 1) +
+            (index[1] - grid_.lo[1])) * (grid_.hi[0] - grid_.lo[0] + 1) +
+           (index[0] - grid_.lo[0]);
 }
 
 int SurfaceWall::layerOf(const LatticeIndex& index) const
@@ -215,10 +237,17 @@ int SurfaceWall::layerOf(const LatticeIndex& index) const
         // Far from the surface: outside a tank is past its walls, outside an obstacle is fluid.
         return tank_ ? beyond : fluidSide;
     }
-    return layer_[(static_cast<std::size_t>(index[2] - grid_.lo[2]) *
-                       (grid_.hi[1] - grid_.lo[1] + 1) +
-                   (index[1] - grid_.lo[1])) * (grid_.hi[0] - grid_.lo[0] + 1) +
-                  (index[0] - grid_.lo[0])];
+    return layer_[offset(index)];
+}
+
+std::optional<Vector> SurfaceWall::surfaceParticle(const LatticeIndex& index) const
+{
+    if (!grid_.contains(index))
+    {
+        return std::nullopt;
+    }
+    const auto it = surfaceParticle_.find(offset(index));
+    return it == surfaceParticle_.end() ? std::nullopt : std::optional<Vector>(it->second);
 }
 
 SurfaceFluid::SurfaceFluid(const Dictionary& dict, const Lattice& lattice) : FluidRegion(dict)

@@ -16,12 +16,18 @@
 //  distance is at least d, every solid-side point within `layers` l0 (Euclidean) of the surface
 //  is a particle, which keeps the number density of the fluid next to the wall complete.
 //
-//  Fluid clearance. A point on the fluid side closer than `clearance` (in l0, max norm,
-//  default 0.25) to the surface is dropped from the fluid: it becomes part of the wall layer
-//  (layer 0) rather than a hole, because a hole next to the wall would cost each of its fluid
-//  neighbours 7.6 % of n0 (re = 2.1 l0). Fluid points are therefore never inside the solid and
-//  never closer than `clearance` l0 to its surface; on a lattice-aligned wall the nearest
-//  fluid point is 1 l0 away and nothing changes.
+//  Fluid clearance. A fluid point must not stand closer than `clearance` l0 (max norm, default
+//  0.25, at most 0.5) to the surface: a lattice point on the fluid side nearer than that is
+//  dropped from the fluid (the report counts it, droppedNearWalls) and a wall particle is put
+//  at its foot on the surface (the nearest surface point) instead. Leaving the hole would cost
+//  each fluid neighbour 7.6 % of n0 (a lattice neighbour at 1 l0 is w = 1.1 of n0 = 14.42 at
+//  re = 2.1 l0), beyond the 5 % that the fluid next to a curved wall must hold; the particle
+//  on the surface moves at most sqrt(3) clearance l0 from the lattice point, toward the solid
+//  and so away from the fluid, which keeps the fluid's n within 4 % of n0 next to a sphere of
+//  radius 10 l0 (SurfaceGeometryTest). Fluid points are therefore never inside the solid and
+//  never closer than `clearance` l0 to its surface, and every wall particle lies in the solid
+//  or on its surface. On a lattice-aligned wall the nearest fluid point is 1 l0 away and
+//  nothing is dropped; `clearance: 0` keeps every fluid-side point off the surface.
 //
 //  Open faces. `open` lists faces of the surface's bounding box (xMin ... zMax, as for `box`):
 //  the triangles lying in such a face carry no wall particles, lattice points in that face
@@ -40,7 +46,7 @@
 //          solid: outside          # outside (a tank) | inside (an obstacle)
 //          open: [zMax]            # optional faces of the bounding box with no wall
 //          layers: 3               # optional, default 3
-//          clearance: 0.25         # optional, in l0, from 0 to 1
+//          clearance: 0.25         # optional, in l0 (max norm), from 0 to 0.5
 //          meshSize: 0.0146        # optional, m: largest triangle edge when gmsh meshes
 //                                  # a .geo/.step/.brep; default 2 l0
 //        - name: cylinder
@@ -58,6 +64,7 @@
 
 #include <array>
 #include <filesystem>
+#include <unordered_map>
 
 namespace mps
 {
@@ -75,9 +82,11 @@ public:
 
     IndexBox bounds() const override { return bounds_; }
     int layerOf(const LatticeIndex& index) const override;
+    std::optional<Vector> surfaceParticle(const LatticeIndex& index) const override;
 
 private:
     void classify(const Lattice& lattice);
+    std::size_t offset(const LatticeIndex& index) const;
 
     TriangleSurface surface_;
     bool tank_;
@@ -86,6 +95,8 @@ private:
     IndexBox bounds_;
     IndexBox grid_;
     std::vector<int> layer_;
+    //- Grid offset of each fluid-side point within the clearance -> its wall particle.
+    std::unordered_map<std::size_t, Vector> surfaceParticle_;
 };
 
 class SurfaceFluid : public FluidRegion

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geometry/SurfaceLattice.hpp"
 
+#include "geometry/closestPointOnTriangle.hpp"
 #include "geometry/maxNormDistance.hpp"
 
 #include <Eigen/Geometry>
@@ -8,11 +9,28 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace mps
 {
 namespace
 {
+//- The lattice box of the points within limit (per axis) of triangle a, b, c, clipped to box.
+IndexBox boxNear(const Vector& a, const Vector& b, const Vector& c, Scalar limit,
+                 const Lattice& lattice, const IndexBox& box)
+{
+    IndexBox near;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        const Scalar origin = lattice.origin()[axis], l0 = lattice.spacing();
+        const Scalar mn = std::min({a[axis], b[axis], c[axis]}) - limit - origin;
+        const Scalar mx = std::max({a[axis], b[axis], c[axis]}) + limit - origin;
+        near.lo[axis] = std::max(box.lo[axis], static_cast<int>(std::ceil(mn / l0)));
+        near.hi[axis] = std::min(box.hi[axis], static_cast<int>(std::floor(mx / l0)));
+    }
+    return near;
+}
+
 //- Offset of the rays from the lattice lines in y and z, in l0: irrational ratios, far below
 //  any distance the walls resolve (0.01 l0).
 const Scalar rayOffsetY = 1e-7 * std::sqrt(2.0);
@@ -136,8 +154,6 @@ std::vector<char> SurfaceLattice::inside() const
 
 std::vector<Scalar> SurfaceLattice::distance(const std::vector<char>& use, Scalar limit) const
 {
-    const Scalar l0 = lattice_.spacing();
-    const Vector& origin = lattice_.origin();
     std::vector<Scalar> d(static_cast<std::size_t>(size_[0]) * size_[1] * size_[2],
                           std::numeric_limits<Scalar>::infinity());
     for (std::size_t t = 0; t < surface_.triangles.size(); ++t)
@@ -150,14 +166,7 @@ std::vector<Scalar> SurfaceLattice::distance(const std::vector<char>& use, Scala
         const Vector& b = surface_.corner(t, 1);
         const Vector& c = surface_.corner(t, 2);
         const Vector n = (b - a).cross(c - a);
-        IndexBox near;
-        for (int axis = 0; axis < 3; ++axis)
-        {
-            const Scalar mn = std::min({a[axis], b[axis], c[axis]}) - limit - origin[axis];
-            const Scalar mx = std::max({a[axis], b[axis], c[axis]}) + limit - origin[axis];
-            near.lo[axis] = std::max(box_.lo[axis], static_cast<int>(std::ceil(mn / l0)));
-            near.hi[axis] = std::min(box_.hi[axis], static_cast<int>(std::floor(mx / l0)));
-        }
+        const IndexBox near = boxNear(a, b, c, limit, lattice_, box_);
         Lattice::forEach(near, [&](const LatticeIndex& index)
         {
             const Vector p = lattice_.point(index);
@@ -173,5 +182,47 @@ std::vector<Scalar> SurfaceLattice::distance(const std::vector<char>& use, Scala
         });
     }
     return d;
+}
+
+std::vector<Vector> SurfaceLattice::nearestPoints(const std::vector<char>& use,
+                                                  const std::vector<LatticeIndex>& at,
+                                                  Scalar limit) const
+{
+    std::unordered_map<std::size_t, std::size_t> slot;
+    std::vector<Vector> nearest;
+    std::vector<Scalar> best(at.size(), std::numeric_limits<Scalar>::infinity());
+    for (const LatticeIndex& index : at)
+    {
+        slot.emplace(offset(index), nearest.size());
+        nearest.push_back(lattice_.point(index));
+    }
+    const std::vector<Vector> points = nearest;
+    for (std::size_t t = 0; t < surface_.triangles.size() && !slot.empty(); ++t)
+    {
+        if (!use[t])
+        {
+            continue;
+        }
+        const Vector& a = surface_.corner(t, 0);
+        const Vector& b = surface_.corner(t, 1);
+        const Vector& c = surface_.corner(t, 2);
+        Lattice::forEach(boxNear(a, b, c, limit, lattice_, box_), [&](const LatticeIndex& index)
+        {
+            const auto it = slot.find(offset(index));
+            if (it == slot.end())
+            {
+                return;
+            }
+            const std::size_t s = it->second;
+            const Vector q = closestPointOnTriangle(points[s], a, b, c);
+            const Scalar d = (q - points[s]).norm();
+            if (d < best[s] && d <= limit)
+            {
+                best[s] = d;
+                nearest[s] = q;
+            }
+        });
+    }
+    return nearest;
 }
 } // namespace mps

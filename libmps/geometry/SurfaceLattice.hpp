@@ -37,6 +37,12 @@ public:
     //  limit and +infinity beyond.
     std::vector<Scalar> distance(const std::vector<char>& use, Scalar limit) const;
 
+    //- For each lattice point of at (in the box), the nearest point (Euclidean) of the
+    //  triangles t with use[t] != 0, searched within limit of the point; a point with no
+    //  triangle within limit keeps its own position.
+    std::vector<Vector> nearestPoints(const std::vector<char>& use,
+                                      const std::vector<LatticeIndex>& at, Scalar limit) const;
+
 private:
     const TriangleSurface& surface_;
     const Lattice& lattice_;

@@ -16,6 +16,7 @@
 #include "geometry/Lattice.hpp"
 
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace mps
@@ -45,6 +46,17 @@ public:
     //  negative value is the fluid side; a value >= layers() a point inside the solid that is
     //  no particle (beyond the particle layers) and keeps fluid out.
     virtual int layerOf(const LatticeIndex& index) const = 0;
+
+    //- For a lattice point on the fluid side that lies closer to the wall's surface than the
+    //  fluid may come (a surface wall's clearance): the point on the surface where the wall
+    //  puts a wall particle in its place. layerOf gives such a point layer 0; the generator
+    //  drops it from the fluid, counts it, and puts the wall particle here. Empty for every
+    //  other point, and always for walls whose surfaces lie on lattice planes (box).
+    virtual std::optional<Vector> surfaceParticle(const LatticeIndex& index) const
+    {
+        (void)index;
+        return std::nullopt;
+    }
 
 private:
     std::string name_;

@@ -156,5 +156,14 @@ TEST(HeaderExamples, generationReportExampleMatchesDamBreak)
     EXPECT_EQ(example.get<int>("particles"), static_cast<int>(report.all().total()));
     EXPECT_EQ(example.get<int>("wall"), static_cast<int>(report.all()[ParticleType::wall]));
     EXPECT_EQ(example.get<int>("dummy"), static_cast<int>(report.all()[ParticleType::dummy]));
+    // The column box holds 21 x 21 x 41 lattice points; 15,200 are fluid, the rest lie on the
+    // tank's wall planes.
+    const auto regions = example.subDictList("regions");
+    ASSERT_EQ(regions.size(), 2u);
+    EXPECT_EQ(regions[1].get<int>("droppedInWalls"), 21 * 21 * 41 - 15200);
+    EXPECT_EQ(regions[1].get<int>("droppedInWalls"),
+              static_cast<int>(report.regions[1].droppedInWalls));
+    EXPECT_EQ(regions[1].get<int>("droppedNearWalls"), 0);
+    EXPECT_EQ(report.regions[1].droppedNearWalls, 0u);
 }
 } // namespace mps::test

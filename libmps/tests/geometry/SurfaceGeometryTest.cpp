@@ -11,6 +11,7 @@
 #include "operators/numberDensity.hpp"
 
 #include <cmath>
+#include <iostream>
 
 namespace mps::test
 {
@@ -91,6 +92,25 @@ struct Cylinder
     }
 };
 
+//- Smallest distance between two particles, searched up to limit (limit if none is closer).
+Scalar closestPair(const Particles& particles, Scalar limit)
+{
+    CellList cells;
+    cells.build(particles.position, limit, 3);
+    NeighbourList list;
+    const std::vector<char> all(particles.size(), 1);
+    list.build(particles.position, cells, limit, all);
+    Scalar closest = limit;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        for (const auto& neighbour : list[i])
+        {
+            closest = std::min(closest, neighbour.r);
+        }
+    }
+    return closest;
+}
+
 //- The layer and clearance promises of SurfaceGeometry.hpp for one obstacle, with chord the
 //  largest distance of the triangles from the analytic surface.
 template<class Solid>
@@ -103,7 +123,7 @@ void expectLayersAndClearance(const Solid& solid, const std::filesystem::path& f
             obstacleCase(file, "    clearance: " + std::to_string(clearance) + "\n");
         const auto [particles, report] = generate(text);
         ASSERT_EQ(report.regions.size(), 3u);
-        std::size_t obstacleParticles = 0;
+        std::size_t obstacleParticles = 0, onSurface = 0;
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
             const Vector& x = particles.position[i];
@@ -119,12 +139,13 @@ void expectLayersAndClearance(const Solid& solid, const std::filesystem::path& f
                 continue; // tank walls
             }
             ++obstacleParticles;
-            // Inside the solid (or within clearance of it, taken into the wall layer), and
-            // within the layer depth: the max-norm layer k lies k..sqrt(3)(k+1) l0 deep.
-            ASSERT_GT(depth, -sqrt3 * clearance * l0 - tol) << x.transpose();
+            // In the solid or on its surface, and within the layer depth: the max-norm layer k
+            // lies k..sqrt(3)(k+1) l0 deep.
+            ASSERT_GT(depth, -tol) << x.transpose();
             if (particles.type[i] == ParticleType::wall)
             {
                 ASSERT_LT(depth, sqrt3 * l0 + tol) << x.transpose();
+                onSurface += depth < tol ? 1 : 0;
             }
             else
             {
@@ -133,6 +154,20 @@ void expectLayersAndClearance(const Solid& solid, const std::filesystem::path& f
             }
         }
         EXPECT_EQ(obstacleParticles, report.regions[1].total());
+        // Every dropped fluid point has its wall particle on the surface; with no clearance
+        // nothing is dropped.
+        EXPECT_EQ(report.regions[1].onSurface, report.regions[2].droppedNearWalls);
+        EXPECT_GE(onSurface, report.regions[1].onSurface);
+        if (clearance == 0)
+        {
+            EXPECT_EQ(report.regions[2].droppedNearWalls, 0u);
+        }
+        else
+        {
+            EXPECT_GT(report.regions[2].droppedNearWalls, 100u);
+        }
+        // A particle on the surface stands at least 0.5 l0 from every other particle.
+        EXPECT_GE(closestPair(particles, 0.5 * l0), 0.5 * l0);
         // Complete: every lattice point less than 3 l0 (Euclidean) inside is a particle, and
         // every point outside beyond the clearance is fluid: the lattice has no holes there.
         std::size_t expected = 0;
@@ -170,7 +205,7 @@ TEST(SurfaceGeometry, sphereLayersAndClearance)
 {
     const auto dir = freshFolder("sphere");
     const Sphere sphere{Vector(0.2013, 0.1987, 0.2031), 0.1};
-    const int rings = 64, segments = 128;
+    const int rings = 32, segments = 64;
     writeStl(dir / "sphere.stl", sphereTriangles(sphere.c, sphere.R, rings, segments));
     const Scalar chord = sphere.R * (1 - std::cos(std::numbers::pi / rings));
     expectLayersAndClearance(sphere, dir / "sphere.stl", chord);
@@ -194,13 +229,16 @@ TEST(SurfaceGeometry, numberDensityNextToFlatAndCurvedWalls)
     const auto dir = freshFolder("numberDensity");
     writeText(dir / "tank.geo", geoBox(Vector(0, 0, 0), Vector(0.4, 0.4, 0.4)));
     const Sphere sphere{Vector(0.2013, 0.1987, 0.2031), 10 * l0};
-    writeStl(dir / "sphere.stl", sphereTriangles(sphere.c, sphere.R, 64, 128));
+    writeStl(dir / "sphere.stl", sphereTriangles(sphere.c, sphere.R, 32, 64));
     auto text = replaced(obstacleCase(dir / "sphere.stl"), "type: box", "type: surface");
     text = replaced(text, "min: [0, 0, 0]\n    max: [0.4, 0.4, 0.4]\n    solid: outside",
                     "file: " + (dir / "tank.geo").string() + "\n    solid: outside");
-    const auto particles = generate(text).particles;
+    const auto [particles, report] = generate(text);
+    // The default clearance (0.1 l0) drops fluid points next to the sphere.
+    EXPECT_GT(report.regions[2].droppedNearWalls, 100u);
     const auto n = numberDensities(particles, l0, re);
     std::size_t flat = 0, curved = 0;
+    Scalar worstFlat = 0, worstCurved = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         const Vector& x = particles.position[i];
@@ -208,20 +246,86 @@ TEST(SurfaceGeometry, numberDensityNextToFlatAndCurvedWalls)
         {
             continue;
         }
+        const Scalar deviation = std::abs(n[i] - n0) / n0;
         if (std::abs(x[2] - l0) < 1e-9 && (x - sphere.c).norm() > sphere.R + 3 * l0 &&
             x.head<2>().minCoeff() > 3 * l0 && x.head<2>().maxCoeff() < 0.4 - 3 * l0)
         {
             ++flat; // first fluid layer on the floor
-            ASSERT_NEAR(n[i], n0, 0.01 * n0) << x.transpose();
+            worstFlat = std::max(worstFlat, deviation);
         }
         if (-sphere.depth(x) < 2 * l0)
         {
             ++curved; // within 2 l0 of the sphere of radius 10 l0
-            ASSERT_NEAR(n[i], n0, 0.05 * n0) << x.transpose();
+            worstCurved = std::max(worstCurved, deviation);
         }
     }
     EXPECT_GT(flat, 500u);
     EXPECT_GT(curved, 1000u);
+    EXPECT_LT(worstFlat, 0.01);
+    EXPECT_LT(worstCurved, 0.05);
+    std::cout << "worst |n - n0| / n0: flat floor " << worstFlat << ", sphere of radius 10 l0 "
+              << worstCurved << '\n';
+}
+
+//- n0 less what a fluid particle at height h (in l0) above a plane of lattice neighbours
+//  loses when that plane is moved delta farther away: the exact lattice sum.
+Scalar numberDensityWithPlaneMoved(Scalar re, Scalar h, Scalar delta)
+{
+    const auto w = [&](Scalar r) { return r < re ? re / r - 1 : 0.0; };
+    Scalar n = latticeNumberDensity(3, 1.0, re);
+    for (int i = -3; i <= 3; ++i)
+    {
+        for (int j = -3; j <= 3; ++j)
+        {
+            n += w(std::sqrt(i * i + j * j + (h + delta) * (h + delta))) -
+                 w(std::sqrt(i * i + j * j + h * h));
+        }
+    }
+    return n;
+}
+
+TEST(SurfaceGeometry, numberDensityNextToAFlatWallOffTheLattice)
+{
+    // A slab obstacle whose top face lies offset l0 below the lattice plane z = 6 l0. Beyond
+    // the clearance (0.1 l0) nothing is dropped and the lattice is complete: n = n0. Within
+    // it the plane z = 6 l0 is dropped and its wall particles stand on the face, offset
+    // lower: the fluid above has the lattice sum with that plane moved.
+    const Scalar l0 = 0.01, re = 2.1;
+    const Scalar n0 = latticeNumberDensity(3, 1.0, re);
+    const auto dir = freshFolder("flatOffLattice");
+    for (const Scalar offset : {0.3, 0.05})
+    {
+        writeText(dir / "slab.geo",
+                  geoBox(Vector(0, 0, 0), Vector(0.4, 0.4, 0.06 - offset * l0)));
+        const auto [particles, report] = generate(obstacleCase(dir / "slab.geo"));
+        const bool dropped = offset < 0.1;
+        // The plane z = 6 l0 inside the tank's walls: 39 x 39 points.
+        EXPECT_EQ(report.regions[2].droppedNearWalls, dropped ? 39u * 39 : 0u);
+        const auto n = numberDensities(particles, l0, re);
+        std::size_t checked = 0;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            const Vector& x = particles.position[i];
+            const Scalar h = x[2] / l0 - (dropped ? 6 : 5);
+            if (!particles.isFluid(i) || h > 2.5 || x.head<2>().minCoeff() < 4 * l0 ||
+                x.head<2>().maxCoeff() > 0.4 - 4 * l0)
+            {
+                continue;
+            }
+            ++checked;
+            const Scalar expected = dropped ? numberDensityWithPlaneMoved(re, h, offset) : n0;
+            ASSERT_NEAR(n[i], expected, 1e-9 * n0) << x.transpose();
+            if (!dropped)
+            {
+                ASSERT_NEAR(n[i], n0, 0.01 * n0) << x.transpose();
+            }
+            else
+            {
+                ASSERT_NEAR(n[i], n0, 0.05 * n0) << x.transpose();
+            }
+        }
+        EXPECT_GT(checked, 2 * 31u * 31u);
+    }
 }
 
 TEST(SurfaceGeometry, fillFromSeedUpToLevelIsTheBoxBelowTheLevel)
