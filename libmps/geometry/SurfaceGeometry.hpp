@@ -17,17 +17,20 @@
 //  is a particle, which keeps the number density of the fluid next to the wall complete.
 //
 //  Fluid clearance. A fluid point must not stand closer than `clearance` l0 (max norm, default
-//  0.25, at most 0.5) to the surface: a lattice point on the fluid side nearer than that is
+//  0.1, at most 0.5) to the surface: a lattice point on the fluid side nearer than that is
 //  dropped from the fluid (the report counts it, droppedNearWalls) and a wall particle is put
-//  at its foot on the surface (the nearest surface point) instead. Leaving the hole would cost
-//  each fluid neighbour 7.6 % of n0 (a lattice neighbour at 1 l0 is w = 1.1 of n0 = 14.42 at
-//  re = 2.1 l0), beyond the 5 % that the fluid next to a curved wall must hold; the particle
-//  on the surface moves at most sqrt(3) clearance l0 from the lattice point, toward the solid
-//  and so away from the fluid, which keeps the fluid's n within 4 % of n0 next to a sphere of
-//  radius 10 l0 (SurfaceGeometryTest). Fluid points are therefore never inside the solid and
-//  never closer than `clearance` l0 to its surface, and every wall particle lies in the solid
-//  or on its surface. On a lattice-aligned wall the nearest fluid point is 1 l0 away and
-//  nothing is dropped; `clearance: 0` keeps every fluid-side point off the surface.
+//  at its foot on the surface (the nearest surface point) instead (onSurface). Leaving a hole
+//  would cost each fluid neighbour 7.6 % of n0 (a lattice neighbour at 1 l0 is w = 1.1 of
+//  n0 = 14.42 at re = 2.1 l0); the particle on the surface moves at most sqrt(3) clearance l0
+//  from its lattice point, toward the solid and so away from the fluid, and the fluid next to
+//  it loses a little n: about 45 % of n0 per l0 of the move when a whole lattice plane moves
+//  (SurfaceGeometryTest: a flat face 0.05 l0 below a lattice plane gives -2.3 %, the exact
+//  lattice sum; just under 0.1 l0 it would be -4.4 %), 3.4 % at most next to a sphere of
+//  radius 10 l0 at the default. The default is chosen for that: 0.25 l0 would give -9 % next
+//  to the sphere. A wall whose faces lie on lattice planes drops nothing (the nearest fluid
+//  point is 1 l0 away) and its fluid has n = n0 exactly. Fluid points are therefore never
+//  inside the solid and never closer than `clearance` l0 to its surface, every wall particle
+//  lies in the solid or on its surface, and `clearance: 0` drops nothing but points on it.
 //
 //  Open faces. `open` lists faces of the surface's bounding box (xMin ... zMax, as for `box`):
 //  the triangles lying in such a face carry no wall particles, lattice points in that face
