@@ -6,10 +6,20 @@
 //  pressure is its mean over the floor particles and over the second half second.
 //
 //  Measured (2026-12-14, 3D, 9 x 9 x 15 fluid particles, l0 = 0.01 m, dt 1e-3 s): see the
-//  printed figures; particles drift by up to about 1.8 l0 (median 0.6 l0)
+//  printed figures; particles drift by up to about 1.9 l0 (median 0.6 l0)
 //  as the cubic lattice rearranges under the hydrostatic load. Issue 2 asks for at most 0.2 l0;
-//  that target is NOT met by the present schemes (see the issue notes), so the displacement
-//  bound below guards the measured behaviour against regressions only.
+//  that target is NOT met by the present schemes, so the displacement bound below guards the
+//  measured behaviour against regressions only. What is known (2D tank 19 x 15, 1 s):
+//  - eq. (8): rows 1 and 2 above the floor shear against each other from 0.025 s (pair
+//    repulsion on a square lattice is unstable to row shear at re 2.1); max 0.9, median 0.38 l0;
+//  - `gradient: corrected` removes that in the bulk (median 0.002 l0 at 0.1 s instead of
+//    0.033) but the free-surface corners at the side walls move first (0.25 l0 by 0.1 s, the
+//    linear fit across the P = 0 kink of the dry wall above the water); max 0.99, median 0.2;
+//  - leaving P = 0 neighbours out of the corrected fit holds the corners (max 0.06 l0 at
+//    0.1 s) but the rows near the floor then shear from 0.3 s (max 1.6 l0 at 1 s); without the
+//    eq. (7) repulsion, with shifting, an odd-even vertical mode grows instead (max 0.95);
+//  - particle shifting, pMin, the source terms, collision, dt, re 3.1/4.0: no effect on it.
+//  The wall rows' PPE (dummies outside the Laplacian) and the lattice start are the suspects.
 #include "CaseFixture.hpp"
 
 #include <algorithm>
