@@ -12,7 +12,7 @@ Cases (SPEC section 4 and issue 7):
     damBreak3D         tutorials/damBreak3D (to its 0.4 s)
 Every case gets the probes of the study: energy, numberDensityError, wallPenetration, a
 pressure probe on the floor (`bottom`) and, for sloshing, two wave gauges at the end walls.
-The schemes are the damBreak tutorial's (SCHEMES["tutorial"]) with the set's keys changed.
+The schemes are the damBreak tutorial's mpsSchemes with the set's keys changed (SCHEMES).
 
 Examples:
     makeCase.py sloshing --case run/sloshing                 # default spacing, tutorial schemes
@@ -40,7 +40,10 @@ G = 9.8
 #: scheme set -> {dotted mpsSchemes key: value} applied to the damBreak tutorial's schemes;
 #: None removes the key (e.g. the collision block).
 SCHEMES: dict[str, tuple[str, dict]] = {
-    "tutorial": ("the tutorials' schemes: mixed source, clip, collision, XMPS, eq. 8", {}),
+    "current": ("the tutorials' mpsSchemes as they are in the repository", {}),
+    "tutorial": ("the tutorials' schemes before this study: mixed source, clip, collision, "
+                 "XMPS, eq. 8, surface by number density",
+                 {"surfaceDetection.type": "numberDensity"}),
     "paper": ("the paper's: numberDensity source, keep P < 0, no collision (XMPS, eq. 8)",
               {"sourceTerm": "numberDensity", "negativePressure": "keep", "collision": None}),
     "HS": ("tutorial with the higher-order source (Khayyer & Gotoh 2009)",

@@ -20,8 +20,8 @@ then measured from its log, its probe CSVs and its particles.vtu files:
     E rise     largest rise of the fluid's total energy, max over t of E(t) - min_{s<=t} E(s),
                in J (J/m in 2D) and as a percentage of the largest kinetic energy of the run
     drift      still tank: max and median |x(t_end) - x(0)| / l0 over the fluid particles
-    period     sloshing: mean period of waterHeight left - right (upward zero crossings of its
-               deviation from the mean), against the linear theory (README)
+    period     sloshing: period T and decay rate of a damped cosine fitted to waterHeight
+               left - right (period()), against the linear theory (README)
     wall s     wall time of mpsFoam as measured here (the machine is shared: ratios only)
 
 Results accumulate in results/results.json (a run already there is not rerun unless --rerun);
@@ -85,14 +85,31 @@ def largest_rise(e: np.ndarray) -> float:
     return float(np.max(e - np.minimum.accumulate(e))) if len(e) else math.nan
 
 
-def period(t: np.ndarray, signal: np.ndarray) -> tuple[float, int]:
-    """Mean period from the upward zero crossings of signal - mean (linear interpolation)."""
-    s = signal - signal.mean()
-    up = np.where((s[:-1] < 0) & (s[1:] >= 0))[0]
-    crossings = t[up] - s[up] * (t[up + 1] - t[up]) / (s[up + 1] - s[up])
-    if len(crossings) < 2:
-        return math.nan, 0
-    return float((crossings[-1] - crossings[0]) / (len(crossings) - 1)), len(crossings) - 1
+def period(t: np.ndarray, signal: np.ndarray, guess: float) -> tuple[float, float, float]:
+    """Period, decay rate and RMS misfit of the damped oscillation
+        s(t) = exp(-delta t) (A cos(2 pi t / T) + B sin(2 pi t / T)) + C
+    fitted to signal by least squares: A, B, C linear, (T, delta) on a grid between 0.5 and 2
+    times the guess, refined once. Zero crossings would count the step-to-step noise of the
+    coarse surface as periods; the fit does not."""
+    grid = np.linspace(t[0], t[-1], 2000)
+    s = np.interp(grid, t, signal)
+
+    def misfit(T, delta):
+        e = np.exp(-delta * (grid - grid[0]))
+        basis = np.stack([e * np.cos(2 * np.pi * grid / T), e * np.sin(2 * np.pi * grid / T),
+                          np.ones_like(grid)], axis=1)
+        coefficients, *_ = np.linalg.lstsq(basis, s, rcond=None)
+        return float(np.sqrt(np.mean((basis @ coefficients - s) ** 2)))
+
+    best = (math.inf, guess, 0.0)
+    for T in np.linspace(0.5 * guess, 2 * guess, 151):
+        for delta in np.linspace(0, 5, 26):
+            best = min(best, (misfit(T, delta), T, delta))
+    _, T0, d0 = best
+    for T in np.linspace(T0 - 0.01 * guess, T0 + 0.01 * guess, 41):
+        for delta in np.linspace(max(0, d0 - 0.2), d0 + 0.2, 21):
+            best = min(best, (misfit(T, delta), T, delta))
+    return best[1], best[2], best[0]
 
 
 def linear_sloshing_period(length: float, depth: float, g: float = makeCase.G) -> float:
@@ -144,10 +161,11 @@ def measure(case: Path, status: int, wall: float) -> dict:
         row["drift_max"], row["drift_median"] = drift(case, l0)
     if info["case"] == "sloshing":
         header, heights = csv(case, "waterHeight")
-        T, periods = period(heights[:, 0], heights[:, 1] - heights[:, 2])
         slosh = eval(info["sloshing"])  # the dict makeCase wrote
-        row.update(period=T, periods=periods,
-                   period_theory=linear_sloshing_period(slosh["length"] - l0, slosh["depth"]))
+        theory = linear_sloshing_period(slosh["length"] - l0, slosh["depth"])
+        T, decay, misfit = period(heights[:, 0], heights[:, 1] - heights[:, 2], theory)
+        row.update(period=T, decay=decay, fit_rms=misfit, period_theory=theory,
+                   periods=int((heights[-1, 0] - heights[0, 0]) / theory))
     return row
 
 
@@ -186,9 +204,9 @@ def markdown(rows: list[dict]) -> str:
         ran = "yes" if r["ran"] else f"**no**, stopped at {r['reached']:.3g} s"
         drift_text = (f"{r['drift_max']:.2f} / {r['drift_median']:.2f}" if "drift_max" in r
                       else "")
-        period_text = (f"{r['period']:.4f} / {r['period_theory']:.4f} "
-                       f"({100 * (r['period'] / r['period_theory'] - 1):+.1f} %, "
-                       f"{r['periods']} periods)" if r.get("periods") else "")
+        period_text = (f"{r['period']:.3f} / {r['period_theory']:.3f} "
+                       f"({100 * (r['period'] / r['period_theory'] - 1):+.1f} %, decay "
+                       f"{r['decay']:.2f}/s)" if r.get("periods") else "")
         lines.append(
             f"| {r['case']} | {r['spacing']:.4g} | {r['schemes']} | {ran} | {r['lost']} | "
             f"{r['in_wall']} | {num(r['dn_max'])} | {num(r['dn_rms'])} | {num(r['p_noise'])} | "
@@ -266,8 +284,18 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
     plt.close(figure)
 
 
+def all_rows(rows: list[dict]) -> list[dict]:
+    """rows, with those of the other results*.json files (a row of rows wins)."""
+    merged = {}
+    for path in sorted(RESULTS.glob("results*.json")):
+        merged.update({r["name"]: r for r in json.loads(path.read_text())})
+    merged.update({r["name"]: r for r in rows})
+    return list(merged.values())
+
+
 def report(rows: list[dict], work: Path) -> None:
     RESULTS.mkdir(exist_ok=True)
+    rows = all_rows(rows)
     order = {name: k for k, name in enumerate(makeCase.CASES)}
     rows.sort(key=lambda r: (order[r["case"]], r["fine"], list(makeCase.SCHEMES).index(
         r["schemes"])))
@@ -289,18 +317,32 @@ def main(argv=None) -> int:
     parser.add_argument("--work", type=Path, default=HERE / "run", help="run folders")
     parser.add_argument("--rerun", action="store_true")
     parser.add_argument("--report", action="store_true", help="only rewrite table and plots")
+    parser.add_argument("--remeasure", action="store_true",
+                        help="measure every stored run again from its folder (after a change "
+                             "of the metrics); status and wall time are kept")
+    parser.add_argument("--store", default="results.json",
+                        help="the results file in results/ (one per concurrent matrix); the "
+                             "table and plots take the rows of every results*.json there")
     parser.add_argument("--list", action="store_true")
     args = parser.parse_args(argv)
     if args.list:
         return makeCase.main(["--list"])
     RESULTS.mkdir(exist_ok=True)
-    store = RESULTS / "results.json"
+    store = RESULTS / args.store
     rows = json.loads(store.read_text()) if store.exists() else []
-    if not args.report:
+    if args.remeasure:
+        for k, r in enumerate(rows):
+            case = args.work / r["name"]
+            if case.exists():
+                fresh = measure(case, r["status"], r["wall_time"])
+                rows[k] = {**fresh, **{key: r[key] for key in
+                                       ("name", "case", "schemes", "fine")}}
+        store.write_text(json.dumps(rows, indent=1))
+    if not args.report and not args.remeasure:
         for case in args.cases:
             for scheme in args.schemes:
                 name = f"{case}-{scheme}" + ("-fine" if args.fine else "")
-                if any(r["name"] == name for r in rows) and not args.rerun:
+                if any(r["name"] == name for r in all_rows(rows)) and not args.rerun:
                     continue
                 print(f"running {name}", flush=True)
                 row = run(case, scheme, args.fine, args.work, args.end_time)
