@@ -94,8 +94,8 @@ std::string reportText(const GenerationReport& report)
         }
         if (region.kind == "wall" && region.onSurface > 0)
         {
-            out << format("Wall '%s': %zu of its wall particles stand on its surface in place "
-                          "of dropped fluid points\n",
+            out << format("Wall '%s': %zu of its wall particles stand on its surface, in "
+                          "place of fluid-side lattice points within its clearance\n",
                           region.name.c_str(), region.onSurface);
         }
     }

@@ -52,8 +52,8 @@ struct RegionCount
     //  than its clearance (a wall particle on the surface stands in for each of those).
     std::size_t droppedInWalls = 0;
     std::size_t droppedNearWalls = 0;
-    //- A wall's particles put on its surface in place of fluid points within its clearance
-    //  (included in count).
+    //- A wall's particles put on its surface in place of fluid-side lattice points within its
+    //  clearance, whether or not a fluid region holds them (included in count).
     std::size_t onSurface = 0;
 
     std::size_t total() const { return count[0] + count[1] + count[2]; }
