@@ -30,7 +30,8 @@
 //  to the sphere. A wall whose faces lie on lattice planes drops nothing (the nearest fluid
 //  point is 1 l0 away) and its fluid has n = n0 exactly. Fluid points are therefore never
 //  inside the solid and never closer than `clearance` l0 to its surface, every wall particle
-//  lies in the solid or on its surface, and `clearance: 0` drops nothing but points on it.
+//  lies in the solid or on its surface. `clearance: 0` drops nothing (a point within 0.01 l0
+//  of the surface is on it, and a wall particle in its lattice place, at any clearance).
 //
 //  Open faces. `open` lists faces of the surface's bounding box (xMin ... zMax, as for `box`):
 //  the triangles lying in such a face carry no wall particles, lattice points in that face
@@ -49,7 +50,7 @@
 //          solid: outside          # outside (a tank) | inside (an obstacle)
 //          open: [zMax]            # optional faces of the bounding box with no wall
 //          layers: 3               # optional, default 3
-//          clearance: 0.25         # optional, in l0 (max norm), from 0 to 0.5
+//          clearance: 0.1          # optional, in l0 (max norm), from 0 to 0.5, default 0.1
 //          meshSize: 0.0146        # optional, m: largest triangle edge when gmsh meshes
 //                                  # a .geo/.step/.brep; default 2 l0
 //        - name: cylinder

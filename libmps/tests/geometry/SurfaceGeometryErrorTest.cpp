@@ -50,6 +50,21 @@ TEST(SurfaceGeometryErrors, stlWithAHoleNamesItsBoundaryEdges)
                      "(edges of three or more), e.g. at (");
 }
 
+TEST(SurfaceGeometryErrors, clearanceOutsideItsRange)
+{
+    const auto dir = freshFolder("clearance");
+    writeStl(dir / "ball.stl", ball());
+    for (const char* clearance : {"0.6", "-0.1"})
+    {
+        const auto text = replaced(sphereObstacleCase(dir / "ball.stl", waterBox),
+                                   "    solid: inside\n",
+                                   "    solid: inside\n    clearance: " + std::string(clearance) +
+                                       "\n");
+        expectInputError(text, "'walls[1].clearance'", lineOf(text, "clearance:"),
+                         "a number in [0, 0.5]");
+    }
+}
+
 TEST(SurfaceGeometryErrors, missingFile)
 {
     const auto dir = freshFolder("missing");
