@@ -127,7 +127,7 @@ SurfaceWall::SurfaceWall(const Dictionary& dict, const Lattice& lattice)
     : WallGeometry(dict),
       tank_(dict.getWord("solid", {"outside", "inside"}) == "outside"),
       clearance_(dict.getOrDefault<double>(
-          "clearance", 0.1,
+          "clearance", 0.02,
           Check<double>{[](const double& c) { return c >= 0 && c <= 0.5; },
                         "a number in [0, 0.5]"})),
       open_(readOpenFaces(dict))

@@ -17,21 +17,27 @@
 //  is a particle, which keeps the number density of the fluid next to the wall complete.
 //
 //  Fluid clearance. A fluid point must not stand closer than `clearance` l0 (max norm, default
-//  0.1, at most 0.5) to the surface: a lattice point on the fluid side nearer than that is
+//  0.02, at most 0.5) to the surface: a lattice point on the fluid side nearer than that is
 //  dropped from the fluid (the report counts it, droppedNearWalls) and a wall particle is put
 //  at its foot on the surface (the nearest surface point) instead (onSurface). Leaving a hole
 //  would cost each fluid neighbour 7.6 % of n0 (a lattice neighbour at 1 l0 is w = 1.1 of
-//  n0 = 14.42 at re = 2.1 l0); the particle on the surface moves at most sqrt(3) clearance l0
+//  n0 = 14.42 at re = 2.1 l0). The particle on the surface moves at most sqrt(3) clearance l0
 //  from its lattice point, toward the solid and so away from the fluid, and the fluid next to
-//  it loses a little n: about 45 % of n0 per l0 of the move when a whole lattice plane moves
-//  (SurfaceGeometryTest: a flat face 0.05 l0 below a lattice plane gives -2.3 %, the exact
-//  lattice sum; just under 0.1 l0 it would be -4.4 %), 3.4 % at most next to a sphere of
-//  radius 10 l0 at the default. The default is chosen for that: 0.25 l0 would give -9 % next
-//  to the sphere. A wall whose faces lie on lattice planes drops nothing (the nearest fluid
-//  point is 1 l0 away) and its fluid has n = n0 exactly. Fluid points are therefore never
-//  inside the solid and never closer than `clearance` l0 to its surface, every wall particle
-//  lies in the solid or on its surface. `clearance: 0` drops nothing (a point within 0.01 l0
-//  of the surface is on it, and a wall particle in its lattice place, at any clearance).
+//  it loses a little n: about 45 % of n0 per l0 of the move when a whole lattice plane moves.
+//  Worst |n - n0| / n0 of the fluid (flat: the exact lattice sum for a face just inside the
+//  clearance, as SurfaceGeometryTest checks; sphere: measured by SurfaceGeometryTest, the
+//  0.25 row in a one-off run with another centre):
+//      clearance   flat face off the lattice   sphere of radius 10 l0
+//      0.02        0.9 %                       0.5 %
+//      0.1         4.4 % (2.3 % at 0.05 l0)    3.4 %
+//      0.25        10.5 %                      8.9 %
+//  The default, 0.02, is the largest clearance that keeps the fluid next to a flat wall within
+//  1 % of n0 wherever the wall lies. A wall whose faces lie on lattice planes drops nothing
+//  (the nearest fluid point is 1 l0 away) and its fluid has n = n0 exactly. Fluid points are
+//  never inside the solid and never closer than `clearance` l0 to its surface, and every wall
+//  particle lies in the solid or on its surface. `clearance: 0` drops nothing (a point within
+//  0.01 l0 of the surface is on it, and a wall particle in its lattice place, at any
+//  clearance).
 //
 //  Open faces. `open` lists faces of the surface's bounding box (xMin ... zMax, as for `box`):
 //  the triangles lying in such a face carry no wall particles, lattice points in that face
@@ -50,7 +56,7 @@
 //          solid: outside          # outside (a tank) | inside (an obstacle)
 //          open: [zMax]            # optional faces of the bounding box with no wall
 //          layers: 3               # optional, default 3
-//          clearance: 0.1          # optional, in l0 (max norm), from 0 to 0.5, default 0.1
+//          clearance: 0.02         # optional, in l0 (max norm), from 0 to 0.5, default 0.02
 //          meshSize: 0.0146        # optional, m: largest triangle edge when gmsh meshes
 //                                  # a .geo/.step/.brep; default 2 l0
 //        - name: cylinder

@@ -121,7 +121,8 @@ TEST(CadFormats, cylinderFromMshBrepAndStepWithinItsLayers)
             const Scalar d = depth(x);
             if (particles.isFluid(i))
             {
-                ASSERT_LT(d, -0.1 * l0 + tol) << ext << ' ' << x.transpose();
+                // Off the surface by the default clearance, 0.02 l0.
+                ASSERT_LT(d, -0.02 * l0 + tol) << ext << ' ' << x.transpose();
             }
             else if (d > -2 * l0 && x[2] > 0.5 * l0)
             {

@@ -234,8 +234,8 @@ TEST(SurfaceGeometry, numberDensityNextToFlatAndCurvedWalls)
     text = replaced(text, "min: [0, 0, 0]\n    max: [0.4, 0.4, 0.4]\n    solid: outside",
                     "file: " + (dir / "tank.geo").string() + "\n    solid: outside");
     const auto [particles, report] = generate(text);
-    // The default clearance (0.1 l0) drops fluid points next to the sphere.
-    EXPECT_GT(report.regions[2].droppedNearWalls, 100u);
+    // The default clearance (0.02 l0) drops a few fluid points next to the sphere.
+    EXPECT_GT(report.regions[2].droppedNearWalls, 0u);
     const auto n = numberDensities(particles, l0, re);
     std::size_t flat = 0, curved = 0;
     Scalar worstFlat = 0, worstCurved = 0;
@@ -287,20 +287,30 @@ Scalar numberDensityWithPlaneMoved(Scalar re, Scalar h, Scalar delta)
 TEST(SurfaceGeometry, numberDensityNextToAFlatWallOffTheLattice)
 {
     // A slab obstacle whose top face lies offset l0 below the lattice plane z = 6 l0. Beyond
-    // the clearance (0.1 l0) nothing is dropped and the lattice is complete: n = n0. Within
-    // it the plane z = 6 l0 is dropped and its wall particles stand on the face, offset
-    // lower: the fluid above has the lattice sum with that plane moved.
+    // the clearance nothing is dropped and the lattice is complete: n = n0. Within it the
+    // plane z = 6 l0 is dropped and its wall particles stand on the face, offset lower: the
+    // fluid above has the lattice sum with that plane moved, within 1 % of n0 at the default
+    // clearance (0.02 l0) wherever the face lies, and 2.3 % off at clearance 0.1.
     const Scalar l0 = 0.01, re = 2.1;
     const Scalar n0 = latticeNumberDensity(3, 1.0, re);
     const auto dir = freshFolder("flatOffLattice");
-    for (const Scalar offset : {0.3, 0.05})
+    struct Setting
+    {
+        Scalar offset, clearance, bound;
+    };
+    for (const auto& [offset, clearance, bound] : {Setting{0.3, 0.02, 0.01},
+                                                    Setting{0.05, 0.02, 0.01},
+                                                    Setting{0.015, 0.02, 0.01},
+                                                    Setting{0.05, 0.1, 0.05}})
     {
         writeText(dir / "slab.geo",
                   geoBox(Vector(0, 0, 0), Vector(0.4, 0.4, 0.06 - offset * l0)));
-        const auto [particles, report] = generate(obstacleCase(dir / "slab.geo"));
-        const bool dropped = offset < 0.1;
+        const auto text =
+            obstacleCase(dir / "slab.geo", "    clearance: " + std::to_string(clearance) + "\n");
+        const auto [particles, report] = generate(text);
+        const bool dropped = offset < clearance;
         // The plane z = 6 l0 inside the tank's walls: 39 x 39 points.
-        EXPECT_EQ(report.regions[2].droppedNearWalls, dropped ? 39u * 39 : 0u);
+        EXPECT_EQ(report.regions[2].droppedNearWalls, dropped ? 39u * 39 : 0u) << offset;
         const auto n = numberDensities(particles, l0, re);
         std::size_t checked = 0;
         for (std::size_t i = 0; i < particles.size(); ++i)
@@ -314,15 +324,8 @@ TEST(SurfaceGeometry, numberDensityNextToAFlatWallOffTheLattice)
             }
             ++checked;
             const Scalar expected = dropped ? numberDensityWithPlaneMoved(re, h, offset) : n0;
-            ASSERT_NEAR(n[i], expected, 1e-9 * n0) << x.transpose();
-            if (!dropped)
-            {
-                ASSERT_NEAR(n[i], n0, 0.01 * n0) << x.transpose();
-            }
-            else
-            {
-                ASSERT_NEAR(n[i], n0, 0.05 * n0) << x.transpose();
-            }
+            ASSERT_NEAR(n[i], expected, 1e-9 * n0) << offset << ": " << x.transpose();
+            ASSERT_NEAR(n[i], n0, bound * n0) << offset << ": " << x.transpose();
         }
         EXPECT_GT(checked, 2 * 31u * 31u);
     }
