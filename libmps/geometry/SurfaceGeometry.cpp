@@ -114,6 +114,12 @@ TriangleSurface readClosedSurface(const Dictionary& dict, const Lattice& lattice
         dict.error("file", e.what());
     }
     surface.removeDegenerate();
+    if (surface.triangles.empty())
+    {
+        dict.error("file", "'" + name + "' holds no surface triangles (a .msh saved with its "
+                           "volume elements only: save its surface too, e.g. gmsh -3 -save_all, "
+                           "or add a Physical Surface)");
+    }
     const std::string problem = surface.closednessProblem();
     if (!problem.empty())
     {

@@ -82,7 +82,8 @@ class GeometryRegistry;
 
 //- The closed surface of the `file` entry of dict: the path is taken relative to the case
 //  folder (the parent of the dictionary's system/ folder). Missing files, unreadable files and
-//  open surfaces are InputErrors at `file`.
+//  open surfaces, and files with no surface triangles (a .msh of volume elements only), are
+//  InputErrors at `file`.
 TriangleSurface readClosedSurface(const Dictionary& dict, const Lattice& lattice);
 
 class SurfaceWall : public WallGeometry

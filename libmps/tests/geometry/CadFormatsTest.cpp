@@ -141,4 +141,23 @@ TEST(CadFormats, cylinderFromMshBrepAndStepWithinItsLayers)
         }
     }
 }
+
+TEST(CadFormats, mshWithVolumeElementsOnlyIsAnErrorSayingSo)
+{
+    const auto dir = freshFolder("cadVolumeOnly");
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::model::add("volume");
+    gmsh::model::occ::addBox(0.2, 0.05, 0, 0.05, 0.05, 0.05);
+    gmsh::model::occ::synchronize();
+    gmsh::model::addPhysicalGroup(3, {1});
+    gmsh::option::setNumber("Mesh.MeshSizeMax", 0.03);
+    gmsh::model::mesh::generate(3);
+    gmsh::write((dir / "volume.msh").string());
+    gmsh::finalize();
+    const auto text =
+        damBreakCoarse(std::string(boxTank) + surfaceWall("block", dir / "volume.msh", "inside"));
+    expectInputError(text, "'walls[1].file'", lineOf(text, "volume.msh"),
+                     "holds no surface triangles");
+}
 } // namespace mps::test
