@@ -304,13 +304,17 @@ TEST(SurfaceGeometry, numberDensityNextToAFlatWallOffTheLattice)
                                                     Setting{0.05, 0.1, 0.05}})
     {
         writeText(dir / "slab.geo",
-                  geoBox(Vector(0, 0, 0), Vector(0.4, 0.4, 0.06 - offset * l0)));
-        const auto text =
+                  geoBox(Vector(0, 0, 0), Vector(0.2, 0.2, 0.06 - offset * l0)));
+        // A 20 l0 x 20 l0 x 12 l0 tank (obstacleCase's, cut down to keep the test quick).
+        auto text =
             obstacleCase(dir / "slab.geo", "    clearance: " + std::to_string(clearance) + "\n");
+        text = replaced(text, "max: [0.4, 0.4, 0.4]\n    solid: outside",
+                        "max: [0.2, 0.2, 0.12]\n    solid: outside");
+        text = replaced(text, "max: [0.4, 0.4, 0.4]\n", "max: [0.2, 0.2, 0.12]\n");
         const auto [particles, report] = generate(text);
         const bool dropped = offset < clearance;
-        // The plane z = 6 l0 inside the tank's walls: 39 x 39 points.
-        EXPECT_EQ(report.regions[2].droppedNearWalls, dropped ? 39u * 39 : 0u) << offset;
+        // The plane z = 6 l0 inside the tank's walls: 19 x 19 points.
+        EXPECT_EQ(report.regions[2].droppedNearWalls, dropped ? 19u * 19 : 0u) << offset;
         const auto n = numberDensities(particles, l0, re);
         std::size_t checked = 0;
         for (std::size_t i = 0; i < particles.size(); ++i)
@@ -318,7 +322,7 @@ TEST(SurfaceGeometry, numberDensityNextToAFlatWallOffTheLattice)
             const Vector& x = particles.position[i];
             const Scalar h = x[2] / l0 - (dropped ? 6 : 5);
             if (!particles.isFluid(i) || h > 2.5 || x.head<2>().minCoeff() < 4 * l0 ||
-                x.head<2>().maxCoeff() > 0.4 - 4 * l0)
+                x.head<2>().maxCoeff() > 0.2 - 4 * l0)
             {
                 continue;
             }
@@ -327,7 +331,7 @@ TEST(SurfaceGeometry, numberDensityNextToAFlatWallOffTheLattice)
             ASSERT_NEAR(n[i], expected, 1e-9 * n0) << offset << ": " << x.transpose();
             ASSERT_NEAR(n[i], n0, bound * n0) << offset << ": " << x.transpose();
         }
-        EXPECT_GT(checked, 2 * 31u * 31u);
+        EXPECT_GT(checked, 2 * 11u * 11u);
     }
 }
 
