@@ -53,11 +53,13 @@ void FillFluid::bindWalls(const std::vector<const WallGeometry*>& walls)
             enclosure.hi[axis] = w ? std::max(enclosure.hi[axis], b.hi[axis]) : b.hi[axis];
         }
     }
+    // A point within a wall's clearance is on the fluid side: the fill passes through it and
+    // holds it, so that the generator drops it and counts it (droppedNearWalls).
     const auto blockedBy = [&](const LatticeIndex& index) -> const WallGeometry*
     {
         for (const auto* wall : walls)
         {
-            if (wall->layerOf(index) >= 0)
+            if (wall->layerOf(index) >= 0 && !wall->surfaceParticle(index))
             {
                 return wall;
             }

@@ -3,7 +3,9 @@
 //- Description
 //  A fluid region of mpsParticleGen filled from a seed point, type `fill`: the lattice points
 //  connected to the seed (through the 6 face neighbours in 3D, 4 in 2D) that every wall leaves
-//  on its fluid side, up to a level, as water poured into a tank. The seed may lie anywhere
+//  on its fluid side, up to a level, as water poured into a tank. Points within a surface
+//  wall's clearance are on the fluid side: the fill holds them, and the generator drops them
+//  as for any region. The seed may lie anywhere
 //  in the fluid; it is moved to its nearest lattice point. The fill must stay inside the walls:
 //  if it reaches the edge of every wall's lattice box, the walls do not enclose the seed below
 //  the level, and that is an error naming where the fill got out.

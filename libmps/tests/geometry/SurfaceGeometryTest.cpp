@@ -348,6 +348,24 @@ TEST(SurfaceGeometry, fillFromSeedUpToLevelIsTheBoxBelowTheLevel)
     EXPECT_EQ(a.type, b.type);
 }
 
+TEST(SurfaceGeometry, fillDropsThePointsWithinTheClearanceAsABoxDoes)
+{
+    const auto dir = freshFolder("fillClearance");
+    writeStl(dir / "cylinder.stl",
+             cylinderTriangles(Vector(0.2017, 0.1983, 0), 0.1, 0.2, 64));
+    // The tank full of water, as a box and as a fill from a seed.
+    const auto box = obstacleCase(dir / "cylinder.stl", "    clearance: 0.25\n");
+    const auto fill = replaced(box, "  - name: water\n    type: box\n    min: [0, 0, 0]\n"
+                                    "    max: [0.4, 0.4, 0.4]",
+                               "  - name: water\n    type: fill\n    seed: [0.05, 0.05, 0.05]");
+    const auto [a, aReport] = generate(box);
+    const auto [b, bReport] = generate(fill);
+    EXPECT_GT(aReport.regions[2].droppedNearWalls, 100u);
+    EXPECT_EQ(bReport.regions[2].droppedNearWalls, aReport.regions[2].droppedNearWalls);
+    EXPECT_EQ(b.position, a.position);
+    EXPECT_EQ(b.type, a.type);
+}
+
 TEST(SurfaceGeometry, surfaceFluidRegionFromClosedGeometry)
 {
     const auto dir = freshFolder("surfaceFluid");
