@@ -25,12 +25,13 @@
 //  from its lattice point, toward the solid and so away from the fluid, and the fluid next to
 //  it loses a little n: about 45 % of n0 per l0 of the move when a whole lattice plane moves.
 //  Worst |n - n0| / n0 of the fluid (flat: the exact lattice sum for a face just inside the
-//  clearance, as SurfaceGeometryTest checks; sphere: measured by SurfaceGeometryTest, the
-//  0.25 row in a one-off run with another centre):
-//      clearance   flat face off the lattice   sphere of radius 10 l0
-//      0.02        0.9 %                       0.5 %
-//      0.1         4.4 % (2.3 % at 0.05 l0)    3.4 %
-//      0.25        10.5 %                      8.9 %
+//  clearance, as SurfaceGeometryTest checks; sphere: measured with SurfaceGeometryTest's
+//  sphere, the 0.1 and 0.25 rows in a one-off run), and the wall particles within 1.5 l0 of
+//  the sphere's surface, whose n rises as the surface particles move toward them:
+//      clearance   flat face off the lattice   sphere of radius 10 l0   its wall particles
+//      0.02        0.9 %                       0.5 %                    +0.6 %
+//      0.1         4.4 % (2.3 % at 0.05 l0)    3.4 %                    +4.1 %
+//      0.25        10.5 %                      8.3 %                    +12.5 %
 //  The default, 0.02, is the largest clearance that keeps the fluid next to a flat wall within
 //  1 % of n0 wherever the wall lies. A wall whose faces lie on lattice planes drops nothing
 //  (the nearest fluid point is 1 l0 away) and its fluid has n = n0 exactly. Fluid points are
