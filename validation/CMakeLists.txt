@@ -14,3 +14,10 @@ set_tests_properties(reliability_badInputs PROPERTIES
     ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
     LABELS validation
     TIMEOUT 600)
+add_test(NAME stability_shortSloshing
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/shortSloshing
+                 --case ${CMAKE_CURRENT_BINARY_DIR}/shortSloshing)
+set_tests_properties(stability_shortSloshing PROPERTIES
+    ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
+    LABELS validation
+    TIMEOUT 300)

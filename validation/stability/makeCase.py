@@ -37,8 +37,13 @@ import damBreakRun  # noqa: E402  (set_key: edits YAML keys, keeping comments)
 L = 0.146  # the paper's column width
 G = 9.8
 
+KEEP = "keep the tutorial's block"
+#: What every set but "current" starts from: the tutorials' schemes before this study.
+BASE = {"shifting": None, "surfaceDetection.type": "numberDensity", "surfaceDetection.alpha": 0.9}
 #: scheme set -> {dotted mpsSchemes key: value} applied to the damBreak tutorial's schemes;
-#: None removes the key (e.g. the collision block).
+#: None removes the key (e.g. the collision block). Every set but "current" starts from BASE
+#: (no shifting, surface by number density) unless it says otherwise (KEEP keeps the
+#: tutorial's block), so that the sets stay what they were when the study began.
 SCHEMES: dict[str, tuple[str, dict]] = {
     "current": ("the tutorials' mpsSchemes as they are in the repository", {}),
     "tutorial": ("the tutorials' schemes before this study: mixed source, clip, collision, "
@@ -65,6 +70,17 @@ SCHEMES: dict[str, tuple[str, dict]] = {
                                            "sourceTerm": "errorCompensating"}),
     "dist-HL": ("distribution with HL", {"surfaceDetection.type": "distribution",
                                          "pressureLaplacian": "higherOrder"}),
+    "shifting": ("tutorial with the tutorial's particle shifting (Lind et al. 2012; A 2, "
+                 "0.2 l0)", {"shifting": KEEP}),
+    "dist-shift": ("distribution with the tutorial's particle shifting",
+                   {"surfaceDetection.type": "distribution", "shifting": KEEP}),
+    "dist05-shift": ("distribution with alpha 0.5 and the tutorial's particle shifting",
+                     {"surfaceDetection.type": "distribution", "surfaceDetection.alpha": 0.5,
+                      "shifting": KEEP}),
+    "corrected": ("tutorial with the corrected gradient (moment matrix)",
+                  {"gradient": "corrected"}),
+    "dist-corrected": ("distribution with the corrected gradient",
+                       {"surfaceDetection.type": "distribution", "gradient": "corrected"}),
 }
 
 
@@ -196,7 +212,10 @@ def sample_dict(spec: dict) -> str:
 
 def apply_schemes(path: Path, scheme: str) -> None:
     text = path.read_text()
-    for key, value in SCHEMES[scheme][1].items():
+    edits = dict(SCHEMES[scheme][1]) if scheme == "current" else {**BASE, **SCHEMES[scheme][1]}
+    for key, value in edits.items():
+        if value == KEEP:
+            continue
         if value is None:  # drop a block: its line and the indented lines under it
             text = re.sub(rf"(?m)^{re.escape(key)}:.*\n(?:[ ]+.*\n)*", "", text)
             continue

@@ -9,9 +9,9 @@ with the tutorials' mpsSchemes as they are (--schemes to try another set), on on
     sloshing period within 25 % of linear theory (damped-cosine fit of waterHeight left - right)
     mean floor pressure within 5 % of rho g (h + l0/2) (the surface lies half a spacing above
                                                the top particle centres)
-    largest rise of the total energy < 0.05 J/m (rise 0.019 J/m measured with the defaults)
-    floor pressure noise < 100 Pa              (36 Pa measured with the defaults)
-    mean interior RMS |n - n0|/n0 < 0.02       (0.009 measured)
+    largest rise of the total energy < 0.08 J/m (0.039 J/m measured with the defaults)
+    floor pressure noise < 100 Pa              (38 Pa measured)
+    mean interior RMS |n - n0|/n0 < 0.02       (0.011 measured; period -16 %)
 
 The bounds sit about twice the values measured with the defaults (README.md, "ctest"). The
 schemes before this study (surface by number density, `--schemes tutorial`) blow up at 0.09 s
@@ -64,7 +64,7 @@ def main(argv=None) -> int:
          f"{row['period']:.4f} s vs {row['period_theory']:.4f} s"),
         ("mean floor pressure within 5 % of rho g (h + l0/2)",
          abs(row["p_mean"] / rho_g_h - 1) < 0.05, f"{row['p_mean']:.1f} Pa vs {rho_g_h:.1f} Pa"),
-        ("energy rise < 0.05 J/m", row["e_rise"] < 0.05, f"{row['e_rise']:.4f} J/m"),
+        ("energy rise < 0.08 J/m", row["e_rise"] < 0.08, f"{row['e_rise']:.4f} J/m"),
         ("floor pressure noise < 100 Pa", row["p_noise"] < 100, f"{row['p_noise']:.1f} Pa"),
         ("mean interior RMS dn < 0.02", row["dn_rms"] < 0.02, f"{row['dn_rms']:.4f}"),
     ]

@@ -206,7 +206,7 @@ def markdown(rows: list[dict]) -> str:
                       else "")
         period_text = (f"{r['period']:.3f} / {r['period_theory']:.3f} "
                        f"({100 * (r['period'] / r['period_theory'] - 1):+.1f} %, decay "
-                       f"{r['decay']:.2f}/s)" if r.get("periods") else "")
+                       f"{r['decay']:.2f}/s)" if "decay" in r else "")
         lines.append(
             f"| {r['case']} | {r['spacing']:.4g} | {r['schemes']} | {ran} | {r['lost']} | "
             f"{r['in_wall']} | {num(r['dn_max'])} | {num(r['dn_rms'])} | {num(r['p_noise'])} | "
@@ -240,7 +240,7 @@ def plots(rows: list[dict]) -> None:
                         xs.append(c + (s - len(schemes) / 2 + 0.5) * width)
                         ys.append(r[key])
                         failed.append(not r["ran"])
-            bars = axes.bar(xs, ys, width, label=scheme, color=f"C{s}")
+            bars = axes.bar(xs, ys, width, label=scheme, color=plt.cm.tab20(s % 20))
             for bar, bad in zip(bars, failed):
                 if bad:
                     bar.set_hatch("//")
@@ -252,7 +252,7 @@ def plots(rows: list[dict]) -> None:
         axes.grid(True, axis="y", linewidth=0.4, alpha=0.6)
     panels[0].legend(ncol=min(len(schemes), 5), fontsize="small")
     panels[0].set_title("stability matrix (hatched: the run stopped before its end)")
-    figure.savefig(RESULTS / "stability.png", dpi=120)
+    figure.savefig(RESULTS / "stability.png", dpi=72)
     plt.close(figure)
 
 
@@ -262,15 +262,15 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
     import matplotlib.pyplot as plt
 
     figure, axes = plt.subplots(figsize=(10, 4), constrained_layout=True)
-    drawn = False
+    drawn = 0
     for r in rows:
         case = work / r["name"]
-        if r["case"] != "sloshing" or not case.exists():
-            continue
+        if r["case"] != "sloshing" or not case.exists() or not r["ran"]:
+            continue  # the runs that stopped early are in the table
         _, h = csv(case, "waterHeight")
         axes.plot(h[:, 0], h[:, 1] - h[:, 2], label=f"{r['schemes']}{' fine' if r['fine'] else ''}",
-                  linewidth=0.8)
-        drawn = True
+                  linewidth=0.9, color=plt.cm.tab10(drawn % 10))
+        drawn += 1
     if not drawn:
         plt.close(figure)
         return
@@ -279,8 +279,9 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
         axes.axvline(k * T, color="k", linewidth=0.4, linestyle=":")
     axes.set_xlabel("t (s); dotted: multiples of the linear-theory period")
     axes.set_ylabel("waterHeight left - right (m)")
+    axes.set_title("sloshing, l0 = 0.005 m: the runs that reached 5 s")
     axes.legend(fontsize="small", ncol=3)
-    figure.savefig(RESULTS / "sloshing.png", dpi=120)
+    figure.savefig(RESULTS / "sloshing.png", dpi=80)
     plt.close(figure)
 
 
