@@ -29,27 +29,41 @@ void parallelFor(std::size_t n, Function&& f)
 //- Block size of the deterministic reductions: independent of the thread count on purpose.
 inline constexpr std::size_t reductionBlock = 4096;
 
+//- Reduces f(0) .. f(n-1): each block of `block` consecutive indices is combined in order, then
+//  the block results in block order. The blocks do not depend on the thread count, so neither
+//  does the result (bit for bit). f may also write element i of an output (fused loops).
 template<class T, class Function, class Combine>
-T parallelReduce(std::size_t n, T identity, Function&& f, Combine&& combine)
+T parallelReduce(std::size_t n, std::size_t block, T identity, Function&& f, Combine&& combine)
 {
-    const std::size_t blocks = (n + reductionBlock - 1) / reductionBlock;
-    std::vector<T> partial(blocks, identity);
+    const std::size_t blocks = (n + block - 1) / block;
+    // Few blocks (the usual case) live on the stack: a reduction inside an iterative solver
+    // then allocates nothing.
+    constexpr std::size_t onStack = 64;
+    T stackPartial[onStack];
+    std::vector<T> heapPartial(blocks > onStack ? blocks : 0);
+    T* partial = blocks > onStack ? heapPartial.data() : stackPartial;
     parallelFor(blocks, [&](std::size_t b)
     {
         T value = identity;
-        const std::size_t end = std::min(n, (b + 1) * reductionBlock);
-        for (std::size_t i = b * reductionBlock; i < end; ++i)
+        const std::size_t end = std::min(n, (b + 1) * block);
+        for (std::size_t i = b * block; i < end; ++i)
         {
             value = combine(value, f(i));
         }
         partial[b] = value;
     });
     T total = identity;
-    for (const T& value : partial)
+    for (std::size_t b = 0; b < blocks; ++b)
     {
-        total = combine(total, value);
+        total = combine(total, partial[b]);
     }
     return total;
+}
+
+template<class T, class Function, class Combine>
+T parallelReduce(std::size_t n, T identity, Function&& f, Combine&& combine)
+{
+    return parallelReduce(n, reductionBlock, identity, f, combine);
 }
 
 template<class Function>

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-//- Preconditioned conjugate gradients from Eigen on the full (upper and lower) row-major matrix,
-//  whose matrix-vector product Eigen runs in parallel with OpenMP.
+//- Preconditioned conjugate gradients: our own parallel PCG (conjugateGradient.hpp) for the
+//  diagonal preconditioner and for none; Eigen's ConjugateGradient with its incomplete Cholesky
+//  factor, whose matrix-vector product Eigen runs in parallel with OpenMP.
 #include "core/Log.hpp"
 #include "pressure/PressureSolver.hpp"
+#include "pressure/conjugateGradient.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
 
@@ -10,11 +12,47 @@ namespace mps
 {
 namespace
 {
-template<class Preconditioner>
+std::string describe(const std::string& preconditioner, double tolerance, int maxIter)
+{
+    return format("PCG (%s preconditioner, tolerance %g, maxIter %d)", preconditioner.c_str(),
+                  tolerance, maxIter);
+}
+
 class ConjugateGradientSolver : public PressureSolver
 {
 public:
-    ConjugateGradientSolver(std::string name, double tolerance, int maxIter)
+    ConjugateGradientSolver(bool jacobi, double tolerance, int maxIter)
+        : jacobi_(jacobi), tolerance_(tolerance), maxIter_(maxIter)
+    {
+    }
+
+    SolverReport solve(const SparseMatrix& A, const Eigen::VectorXd& b,
+                       Eigen::VectorXd& x) override
+    {
+        if (A.rows() == 0)
+        {
+            return {};
+        }
+        return conjugateGradient(A, b, x, tolerance_, maxIter_, jacobi_, work_);
+    }
+
+    std::string description() const override
+    {
+        return describe(jacobi_ ? "diagonal" : "none", tolerance_, maxIter_);
+    }
+
+private:
+    bool jacobi_;
+    double tolerance_;
+    int maxIter_;
+    ConjugateGradientWork work_;
+};
+
+template<class Preconditioner>
+class EigenConjugateGradientSolver : public PressureSolver
+{
+public:
+    EigenConjugateGradientSolver(std::string name, double tolerance, int maxIter)
         : name_(std::move(name)), tolerance_(tolerance), maxIter_(maxIter)
     {
     }
@@ -36,8 +74,7 @@ public:
 
     std::string description() const override
     {
-        return format("PCG (%s preconditioner, tolerance %g, maxIter %d)", name_.c_str(),
-                      tolerance_, maxIter_);
+        return describe(name_, tolerance_, maxIter_);
     }
 
 private:
@@ -63,14 +100,10 @@ std::unique_ptr<PressureSolver> makeConjugateGradientSolver(const Dictionary& di
     if (preconditioner == "incompleteCholesky")
     {
         using IC = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>;
-        return std::make_unique<ConjugateGradientSolver<IC>>(preconditioner, tolerance, maxIter);
+        return std::make_unique<EigenConjugateGradientSolver<IC>>(preconditioner, tolerance,
+                                                                  maxIter);
     }
-    if (preconditioner == "none")
-    {
-        return std::make_unique<ConjugateGradientSolver<Eigen::IdentityPreconditioner>>(
-            preconditioner, tolerance, maxIter);
-    }
-    return std::make_unique<ConjugateGradientSolver<Eigen::DiagonalPreconditioner<double>>>(
-        preconditioner, tolerance, maxIter);
+    return std::make_unique<ConjugateGradientSolver>(preconditioner == "diagonal", tolerance,
+                                                     maxIter);
 }
 } // namespace mps

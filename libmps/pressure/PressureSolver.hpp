@@ -2,8 +2,9 @@
 #pragma once
 //- Description
 //  Linear solvers for the pressure Poisson system, chosen by `solver` in system/mpsSolution:
-//    PCG      preconditioned conjugate gradients (Eigen), warm-started from the last
-//             pressure; preconditioner diagonal (Jacobi) | incompleteCholesky | none
+//    PCG      preconditioned conjugate gradients, warm-started from the last pressure;
+//             preconditioner diagonal (Jacobi) | none: our parallel PCG (conjugateGradient.hpp);
+//             incompleteCholesky: Eigen's, its factor rebuilt every step
 //    cholmod  sparse Cholesky (SuiteSparse CHOLMOD), a direct solve: exact to round-off,
 //             for checking the iterative solver or for small cases
 //

@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//- Description
+//  Benchmark (not a test) of the pressure Poisson equation against the machine's limit:
+//    1. a STREAM-like triad a = b + s c (McCalpin 1995), counted as 24 bytes per element, at a
+//       size that fits in cache and one that does not, with 1 and 2 threads;
+//    2. for each particle state given, the PPE matrix assembled as mpsFoam assembles it
+//       (number density, free surface, mixed source, grounded isolated groups), and its
+//       matrix-vector product's achieved bandwidth (12 bytes per nonzero, 4 per row offset,
+//       8 per row for each of x and y) against the triad;
+//    3. on the same matrices, from a zero guess to |r| < 1e-8 |b|: our parallel PCG
+//       (conjugateGradient.hpp) against Eigen's ConjugateGradient with the same diagonal
+//       preconditioner, and with incomplete Cholesky: iterations and time per solve.
+//
+//  Usage
+//      ppeBenchmark [-reLap 2.1] STATE.vtu L0 [STATE.vtu L0 ...]
+//  L0 is the state's particle spacing in metres; radii: re_n = re_grad = 2.1 l0.
+#include "boundary/surfaceDetection.hpp"
+#include "core/Parallel.hpp"
+#include "core/wallClock.hpp"
+#include "io/ParticleFile.hpp"
+#include "neighbour/CellList.hpp"
+#include "operators/divergence.hpp"
+#include "operators/numberDensity.hpp"
+#include "pressure/PressurePoissonSystem.hpp"
+#include "pressure/conjugateGradient.hpp"
+#include "pressure/groundIsolatedGroups.hpp"
+#include "pressure/pressurePoissonSource.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace
+{
+//- Seconds per call of f, the best of repeats runs of about minSeconds each.
+template<class Function>
+double bestTime(Function&& f, double minSeconds = 0.2, int repeats = 3)
+{
+    double best = 1e30;
+    for (int r = 0; r < repeats; ++r)
+    {
+        int calls = 0;
+        const double start = mps::wallClock();
+        double elapsed = 0;
+        do
+        {
+            f();
+            ++calls;
+            elapsed = mps::wallClock() - start;
+        } while (elapsed < minSeconds);
+        best = std::min(best, elapsed / calls);
+    }
+    return best;
+}
+
+//- Triad bandwidth in GB/s over arrays of n doubles with the current thread count.
+double triad(std::size_t n)
+{
+    std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+    const double s = 3.0;
+    const double t = bestTime([&]
+    {
+        mps::parallelFor(n, [&](std::size_t i) { a[i] = b[i] + s * c[i]; });
+    });
+    return 24.0 * static_cast<double>(n) / t * 1e-9;
+}
+
+mps::PressurePoissonSystem assemblePpe(mps::Particles& particles, double l0, double reLap)
+{
+    mps::MpsParameters p;
+    p.dimension = particles.dimension;
+    p.l0 = l0;
+    p.reNumberDensity = p.reGradient = 2.1 * l0;
+    p.reLaplacian = reLap * l0;
+    p.reference = mps::referenceValues(p.dimension, l0, p.reNumberDensity, p.reGradient,
+                                       p.reLaplacian);
+    const std::size_t n = particles.size();
+    std::vector<char> fluidOrWall(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        fluidOrWall[i] = particles.type[i] != mps::ParticleType::dummy;
+    }
+    mps::CellList cells;
+    cells.build(particles.position, p.largestRadius(), p.dimension);
+    mps::NeighbourList neighbours;
+    neighbours.build(particles.position, cells, p.largestRadius(), fluidOrWall);
+    mps::numberDensity(neighbours, p.reNumberDensity, fluidOrWall, particles.numberDensity);
+    std::vector<char> surface;
+    mps::detectSurface(particles.numberDensity, 0.97, p.reference.n0, fluidOrWall, surface);
+    std::vector<char> unknown(n);
+    std::vector<double> source(n, 0.0);
+    const double dt = 1e-3;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        unknown[i] = fluidOrWall[i] && !surface[i];
+        const double div = mps::divergence(i, particles.position, particles.velocity,
+                                           neighbours[i], p);
+        source[i] = mps::mixedPressurePoissonSource(div, particles.numberDensity[i],
+                                                    p.reference.n0, p.rho, dt, 0.01);
+    }
+    mps::groundIsolatedGroups(particles, neighbours, p.reLaplacian, unknown);
+    mps::PressurePoissonSystem system;
+    system.setUnknowns(unknown);
+    system.assemble(particles, neighbours, source, p);
+    return system;
+}
+
+double spmvGBs(const mps::SparseMatrix& A)
+{
+    const Eigen::VectorXd x = Eigen::VectorXd::Ones(A.rows());
+    Eigen::VectorXd y(A.rows());
+    const int* outer = A.outerIndexPtr();
+    const int* column = A.innerIndexPtr();
+    const double* value = A.valuePtr();
+    const double t = bestTime([&]
+    {
+        mps::parallelFor(static_cast<std::size_t>(A.rows()), [&](std::size_t k)
+        {
+            double sum = 0;
+            for (int e = outer[k]; e < outer[k + 1]; ++e)
+            {
+                sum += value[e] * x[column[e]];
+            }
+            y[k] = sum;
+        });
+    });
+    const double bytes = 12.0 * A.nonZeros() + 20.0 * A.rows();
+    return bytes / t * 1e-9;
+}
+
+template<class Solver>
+void eigenSolve(const char* name, const mps::SparseMatrix& A, const Eigen::VectorXd& b)
+{
+    Solver solver;
+    solver.setTolerance(1e-8);
+    solver.setMaxIterations(5000);
+    long iterations = 0;
+    const double t = bestTime([&]
+    {
+        solver.compute(A);
+        Eigen::VectorXd x = solver.solveWithGuess(b, Eigen::VectorXd::Zero(A.rows()));
+        iterations = solver.iterations() + 1; // Eigen does not count its last product
+    }, 0.5, 2);
+    std::printf("  %-40s %5ld iterations  %8.2f ms\n", name, iterations, 1e3 * t);
+}
+
+void solvers(const mps::SparseMatrix& A, const Eigen::VectorXd& b)
+{
+    mps::ConjugateGradientWork work;
+    int iterations = 0;
+    const double t = bestTime([&]
+    {
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+        iterations = mps::conjugateGradient(A, b, x, 1e-8, 5000, true, work).iterations;
+    }, 0.5, 2);
+    std::printf("  %-40s %5d iterations  %8.2f ms  (%.3f ms per iteration)\n",
+                "mps PCG, diagonal", iterations, 1e3 * t, 1e3 * t / iterations);
+    using Jacobi = Eigen::ConjugateGradient<mps::SparseMatrix, Eigen::Lower | Eigen::Upper>;
+    eigenSolve<Jacobi>("Eigen CG, diagonal", A, b);
+    using IC = Eigen::ConjugateGradient<mps::SparseMatrix, Eigen::Lower | Eigen::Upper,
+                                        Eigen::IncompleteCholesky<double, Eigen::Lower,
+                                                                  Eigen::AMDOrdering<int>>>;
+    eigenSolve<IC>("Eigen CG, incomplete Cholesky (setup+solve)", A, b);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    double reLap = 2.1;
+    std::vector<std::pair<std::string, double>> states;
+    for (int a = 1; a < argc; ++a)
+    {
+        const std::string arg = argv[a];
+        if (arg == "-reLap" && a + 1 < argc)
+        {
+            reLap = std::atof(argv[++a]);
+        }
+        else if (a + 1 < argc)
+        {
+            states.emplace_back(arg, std::atof(argv[++a]));
+        }
+        else
+        {
+            std::fprintf(stderr, "Usage: ppeBenchmark [-reLap 2.1] STATE.vtu L0 [STATE.vtu L0 ...]\n");
+            return 2;
+        }
+    }
+    const int maxThreads = mps::threadCount();
+    std::printf("# ppeBenchmark: up to %d threads, OMP_WAIT_POLICY=%s\n", maxThreads,
+                std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "(unset)");
+    std::printf("\nTriad a = b + s c (24 bytes per element)\n");
+    double triadCache[3] = {0, 0, 0}, triadMemory[3] = {0, 0, 0};
+    for (int t = 1; t <= maxThreads && t <= 2; ++t)
+    {
+        mps::setThreadCount(t);
+        triadCache[t] = triad(std::size_t(1) << 18);   // 3 x 2 MB: in cache
+        triadMemory[t] = triad(std::size_t(1) << 25);  // 3 x 256 MB: from memory
+        std::printf("  %d thread(s): in cache (6 MB) %6.1f GB/s, from memory (768 MB) %6.1f GB/s\n",
+                    t, triadCache[t], triadMemory[t]);
+    }
+    for (const auto& [file, l0] : states)
+    {
+        mps::Particles particles = mps::readParticles(file).particles;
+        mps::setThreadCount(maxThreads);
+        const auto system = assemblePpe(particles, l0, reLap);
+        const auto& A = system.matrix();
+        const double megabytes = (12.0 * A.nonZeros() + 4.0 * A.rows()) * 1e-6;
+        std::printf("\n%s: %zu particles, %ld unknowns, %.1f nonzeros per row, matrix %.1f MB, "
+                    "re_lap %.1f\n", file.c_str(), particles.size(), long(A.rows()),
+                    double(A.nonZeros()) / A.rows(), megabytes, reLap);
+        for (int t = 1; t <= maxThreads && t <= 2; ++t)
+        {
+            mps::setThreadCount(t);
+            const double gbs = spmvGBs(A);
+            std::printf(" %d thread(s): SpMV %.1f GB/s = %.0f %% of the in-cache triad, %.0f %% of "
+                        "the memory triad\n", t, gbs, 100 * gbs / triadCache[t],
+                        100 * gbs / triadMemory[t]);
+            solvers(A, system.rhs());
+        }
+        mps::setThreadCount(maxThreads);
+    }
+    return 0;
+}

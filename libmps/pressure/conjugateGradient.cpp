@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "pressure/conjugateGradient.hpp"
+
+#include "core/Parallel.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace mps
+{
+namespace
+{
+//- Rows per reduction block: small enough that two threads get nearly equal shares of the
+//  ~17,000 rows of the L/20 case, large enough that a block's loop dominates its overhead.
+constexpr std::size_t rowsPerBlock = 1024;
+
+struct TwoSums
+{
+    double first = 0, second = 0;
+};
+
+//- A lambda rather than a function, so that the reduction inlines it (a function passed by
+//  reference was called per element: 12 % of a step at L/20).
+constexpr auto add = [](const TwoSums& a, const TwoSums& b) -> TwoSums
+{ return {a.first + b.first, a.second + b.second}; };
+
+//- Row k of A times v.
+inline double rowTimes(const SparseMatrix& A, std::size_t k, const double* v)
+{
+    const int* outer = A.outerIndexPtr();
+    const int* column = A.innerIndexPtr();
+    const double* value = A.valuePtr();
+    double sum = 0;
+    for (int e = outer[k]; e < outer[k + 1]; ++e)
+    {
+        sum += value[e] * v[column[e]];
+    }
+    return sum;
+}
+
+//- Sets r = b - A x and p = D^-1 r; returns (r.r, r.D^-1 r).
+TwoSums initialResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
+                        ConjugateGradientWork& w)
+{
+    return parallelReduce(static_cast<std::size_t>(b.size()), rowsPerBlock, TwoSums{},
+                          [&](std::size_t k)
+    {
+        const double r = b[k] - rowTimes(A, k, x.data());
+        w.r[k] = r;
+        w.p[k] = w.inverseDiagonal[k] * r;
+        return TwoSums{r * r, r * w.p[k]};
+    }, add);
+}
+} // namespace
+
+SolverReport conjugateGradient(const SparseMatrix& A, const Eigen::VectorXd& b,
+                               Eigen::VectorXd& x, double tolerance, int maxIter, bool jacobi,
+                               ConjugateGradientWork& w)
+{
+    const std::size_t m = static_cast<std::size_t>(b.size());
+    w.inverseDiagonal.resize(b.size());
+    w.r.resize(b.size());
+    w.p.resize(b.size());
+    w.q.resize(b.size());
+    // Eigen's DiagonalPreconditioner: 1 / A_kk, or 1 where the diagonal is zero.
+    parallelFor(m, [&](std::size_t k)
+    {
+        const double d = jacobi ? A.coeff(k, k) : 1.0;
+        w.inverseDiagonal[k] = d != 0 ? 1 / d : 1.0;
+    });
+    const double bNorm2 = parallelSum(m, [&](std::size_t k) { return b[k] * b[k]; });
+    if (bNorm2 == 0)
+    {
+        x.setZero();
+        return {};
+    }
+    const double threshold =
+        std::max(tolerance * tolerance * bNorm2, std::numeric_limits<double>::min());
+
+    TwoSums sums = initialResidual(A, b, x, w);
+    double rr = sums.first;
+    double rz = sums.second;
+    int iteration = 0;
+    while (rr >= threshold && iteration < maxIter)
+    {
+        const double pq = parallelReduce(m, rowsPerBlock, 0.0, [&](std::size_t k)
+        {
+            w.q[k] = rowTimes(A, k, w.p.data());
+            return w.p[k] * w.q[k];
+        }, [](double a, double c) { return a + c; });
+        const double alpha = rz / pq;
+        sums = parallelReduce(m, rowsPerBlock, TwoSums{}, [&](std::size_t k)
+        {
+            x[k] += alpha * w.p[k];
+            const double r = w.r[k] - alpha * w.q[k];
+            w.r[k] = r;
+            return TwoSums{r * r, r * r * w.inverseDiagonal[k]};
+        }, add);
+        ++iteration;
+        rr = sums.first;
+        if (rr < threshold)
+        {
+            break;
+        }
+        const double beta = sums.second / rz;
+        rz = sums.second;
+        parallelFor(m, [&](std::size_t k)
+                    { w.p[k] = w.inverseDiagonal[k] * w.r[k] + beta * w.p[k]; });
+    }
+    return {iteration, std::sqrt(rr / bNorm2), rr < threshold};
+}
+} // namespace mps
