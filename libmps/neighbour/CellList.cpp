@@ -97,14 +97,11 @@ void CellList::markCells(const std::vector<char>& flag)
 
 void CellList::adoptCellOrder()
 {
-    for (std::size_t s = 0; s < sorted_.size(); ++s)
-    {
-        fill_[s] = cellOf_[sorted_[s]];
-    }
-    for (std::size_t s = 0; s < sorted_.size(); ++s)
+    parallelFor(sorted_.size(), [&](std::size_t s) { fill_[s] = cellOf_[sorted_[s]]; });
+    parallelFor(sorted_.size(), [&](std::size_t s)
     {
         sorted_[s] = static_cast<std::uint32_t>(s);
         cellOf_[s] = fill_[s];
-    }
+    });
 }
 } // namespace mps

@@ -8,22 +8,18 @@
 
 namespace mps
 {
-namespace
-{
-constexpr std::size_t rowsPerBlock = 512;
-}
-
 void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, Scalar radius,
                           const std::vector<char>& hasRow)
 {
     radius_ = radius;
     const std::size_t n = x.size();
+    size_ = n;
     const std::size_t blocks = (n + rowsPerBlock - 1) / rowsPerBlock;
     blockPairs_.resize(blocks);
-    offset_.assign(n + 1, 0);
+    begin_.resize(n + blocks);
     const Scalar radius2 = radius * radius;
 
-    // Pass 1: each block of rows searches into its own buffer and records row lengths.
+    // Each block of rows searches into its own buffer, which then holds its rows.
     parallelFor(blocks, [&](std::size_t b)
     {
         auto& buffer = blockPairs_[b];
@@ -31,12 +27,12 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
         const std::size_t end = std::min(n, (b + 1) * rowsPerBlock);
         for (std::size_t i = b * rowsPerBlock; i < end; ++i)
         {
+            begin_[i + b] = static_cast<std::uint32_t>(buffer.size());
             if (!hasRow[i])
             {
                 continue;
             }
             const Vector xi = x[i];
-            const std::size_t before = buffer.size();
             cells.forEachCandidate(xi, [&](std::uint32_t j)
             {
                 const Scalar r2 = (x[j] - xi).squaredNorm();
@@ -45,28 +41,20 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
                     buffer.push_back({j, std::sqrt(r2)});
                 }
             });
-            offset_[i + 1] = buffer.size() - before;
         }
-    });
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        offset_[i + 1] += offset_[i];
-    }
-    // Pass 2: copy the blocks into place.
-    pairs_.resize(offset_[n]);
-    parallelFor(blocks, [&](std::size_t b)
-    {
-        const std::size_t first = offset_[b * rowsPerBlock];
-        std::copy(blockPairs_[b].begin(), blockPairs_[b].end(), pairs_.begin() + first);
+        begin_[end + b] = static_cast<std::uint32_t>(buffer.size());
     });
 }
+
 void NeighbourList::updateDistances(const std::vector<Vector>& x)
 {
     parallelFor(size(), [&](std::size_t i)
     {
-        for (std::size_t e = offset_[i]; e < offset_[i + 1]; ++e)
+        const std::size_t b = i / rowsPerBlock;
+        Neighbour* block = blockPairs_[b].data();
+        for (std::size_t e = begin_[i + b]; e < begin_[i + b + 1]; ++e)
         {
-            pairs_[e].r = (x[pairs_[e].j] - x[i]).norm();
+            block[e].r = (x[block[e].j] - x[i]).norm();
         }
     });
 }

@@ -5,7 +5,9 @@
 //  particles j != i closer than radius, with their distance. Built once per stage at the
 //  largest radius in use; operators with a smaller radius skip the farther entries. Rows are
 //  filled in cell order, so the list, and every sum over it, is the same whatever the thread
-//  count.
+//  count. The pairs stay in the buffer of the block of rows that found them (one buffer per
+//  rowsPerBlock rows, kept between builds): gathering them into one array copied about 20 MB
+//  per search at L/20, 3.5 % of a step.
 #include "core/Types.hpp"
 #include "neighbour/CellList.hpp"
 
@@ -33,17 +35,22 @@ public:
 
     std::span<const Neighbour> operator[](std::size_t i) const
     {
-        return {pairs_.data() + offset_[i], pairs_.data() + offset_[i + 1]};
+        const std::size_t b = i / rowsPerBlock;
+        const Neighbour* block = blockPairs_[b].data();
+        return {block + begin_[i + b], block + begin_[i + b + 1]};
     }
 
-    std::size_t size() const { return offset_.empty() ? 0 : offset_.size() - 1; }
-    std::size_t pairCount() const { return pairs_.size(); }
+    std::size_t size() const { return size_; }
     Scalar radius() const { return radius_; }
+
+    static constexpr std::size_t rowsPerBlock = 512;
 
 private:
     Scalar radius_ = 0;
-    std::vector<std::size_t> offset_;
-    std::vector<Neighbour> pairs_;
+    std::size_t size_ = 0;
+    //- Row i starts at begin_[i + i / rowsPerBlock] of its block's buffer (each block carries
+    //  one extra entry, its end): begin_[i + b] and begin_[i + 1 + b] bound row i in block b.
+    std::vector<std::uint32_t> begin_;
     //- One buffer per block of rows, kept between builds so steps do not allocate.
     std::vector<std::vector<Neighbour>> blockPairs_;
 };

@@ -39,26 +39,40 @@ void Particles::add(const Vector& x, ParticleType t)
 
 namespace
 {
-template<class T>
-void permuteArray(std::vector<T>& values, const std::vector<std::size_t>& order)
+//- values[k] <- values[order[k]], gathered in parallel into a scratch array that is then swapped
+//  in. The scratch (one per element type and thread) keeps its capacity from call to call, so
+//  the reordering of every step allocates nothing.
+template<class T, class Index>
+void permuteArray(std::vector<T>& values, std::span<const Index> order)
 {
-    std::vector<T> permuted(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-    {
-        permuted[k] = values[order[k]];
-    }
+    thread_local std::vector<T> scratch;
+    // A reference, so that the worker threads write to this thread's scratch, not their own.
+    std::vector<T>& permuted = scratch;
+    permuted.resize(order.size());
+    parallelFor(order.size(), [&](std::size_t k) { permuted[k] = values[order[k]]; });
     values.swap(permuted);
+}
+
+template<class Index>
+void permuteAll(Particles& particles, std::span<const Index> order)
+{
+    permuteArray(particles.position, order);
+    permuteArray(particles.velocity, order);
+    permuteArray(particles.pressure, order);
+    permuteArray(particles.numberDensity, order);
+    permuteArray(particles.type, order);
+    permuteArray(particles.id, order);
 }
 } // namespace
 
 void Particles::permute(const std::vector<std::size_t>& order)
 {
-    permuteArray(position, order);
-    permuteArray(velocity, order);
-    permuteArray(pressure, order);
-    permuteArray(numberDensity, order);
-    permuteArray(type, order);
-    permuteArray(id, order);
+    permuteAll(*this, std::span<const std::size_t>(order));
+}
+
+void Particles::permute(std::span<const std::uint32_t> order)
+{
+    permuteAll(*this, order);
 }
 
 Scalar maxFluidSpeed(const Particles& particles)

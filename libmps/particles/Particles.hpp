@@ -9,6 +9,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 namespace mps
@@ -35,6 +37,7 @@ struct Particles
     //- Reorders every array so that new index k holds old particle order[k]; an increasing
     //  order shorter than size() selects those particles.
     void permute(const std::vector<std::size_t>& order);
+    void permute(std::span<const std::uint32_t> order);
 
     //- Number of particles of each type, indexed by ParticleType.
     std::array<std::size_t, 3> countByType() const;

@@ -24,18 +24,27 @@ struct TwoSums
 constexpr auto add = [](const TwoSums& a, const TwoSums& b) -> TwoSums
 { return {a.first + b.first, a.second + b.second}; };
 
-//- Row k of A times v.
+//- Row k of A times v. Four partial sums: a single one would make the row a chain of
+//  dependent additions (about 30 of 4 cycles each), slower than the loads it waits for.
 inline double rowTimes(const SparseMatrix& A, std::size_t k, const double* v)
 {
-    const int* outer = A.outerIndexPtr();
     const int* column = A.innerIndexPtr();
     const double* value = A.valuePtr();
-    double sum = 0;
-    for (int e = outer[k]; e < outer[k + 1]; ++e)
+    const int end = A.outerIndexPtr()[k + 1];
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    int e = A.outerIndexPtr()[k];
+    for (; e + 3 < end; e += 4)
     {
-        sum += value[e] * v[column[e]];
+        s0 += value[e] * v[column[e]];
+        s1 += value[e + 1] * v[column[e + 1]];
+        s2 += value[e + 2] * v[column[e + 2]];
+        s3 += value[e + 3] * v[column[e + 3]];
     }
-    return sum;
+    for (; e < end; ++e)
+    {
+        s0 += value[e] * v[column[e]];
+    }
+    return (s0 + s1) + (s2 + s3);
 }
 
 //- Sets r = b - A x and p = D^-1 r; returns (r.r, r.D^-1 r).
