@@ -65,18 +65,17 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
 void SemiImplicitStep::sortByCell(Particles& particles)
 {
     cells_.build(particles.position, parameters_.largestRadius(), parameters_.dimension);
-    const auto& order = cells_.order();
-    particles.permute(std::vector<std::size_t>(order.begin(), order.end()));
+    particles.permute(std::span<const std::uint32_t>(cells_.order()));
     cells_.adoptCellOrder();
 
     const std::size_t n = particles.size();
     isFluid_.resize(n);
     isFluidOrWall_.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
+    parallelFor(n, [&](std::size_t i)
     {
         isFluid_[i] = particles.type[i] == ParticleType::fluid;
         isFluidOrWall_[i] = particles.type[i] != ParticleType::dummy;
-    }
+    });
 }
 
 //- Fluid particles, and the wall particles that have fluid within reach: only these need a
