@@ -206,7 +206,7 @@ def markdown(rows: list[dict]) -> str:
                       else "")
         period_text = (f"{r['period']:.3f} / {r['period_theory']:.3f} "
                        f"({100 * (r['period'] / r['period_theory'] - 1):+.1f} %, decay "
-                       f"{r['decay']:.2f}/s)" if "decay" in r else "")
+                       f"{r['decay']:.2f}/s)" if "decay" in r and r["ran"] else "")
         lines.append(
             f"| {r['case']} | {r['spacing']:.4g} | {r['schemes']} | {ran} | {r['lost']} | "
             f"{r['in_wall']} | {num(r['dn_max'])} | {num(r['dn_rms'])} | {num(r['p_noise'])} | "
