@@ -56,10 +56,18 @@ def set_key(path: Path, dotted: str, value) -> None:
 
 
 def remove_key(path: Path, key: str) -> None:
-    """Drops a top-level `key:` line (e.g. maxCo, for a fixed time step)."""
-    lines = [line for line in path.read_text().splitlines()
-             if not re.match(rf"^{re.escape(key)}:", line)]
-    path.write_text("\n".join(lines) + "\n")
+    """Drops a top-level `key:` line (e.g. maxCo, for a fixed time step) with the indented
+    lines of its block, if it has one (e.g. shifting)."""
+    kept, inside = [], False
+    for line in path.read_text().splitlines():
+        if re.match(rf"^{re.escape(key)}:", line):
+            inside = True
+            continue
+        if inside and (line.startswith((" ", "\t")) or not line.strip()):
+            continue
+        inside = False
+        kept.append(line)
+    path.write_text("\n".join(kept) + "\n")
 
 
 def prepare(case: Path, edits: dict[str, dict[str, object]], remove: dict[str, list[str]] = {},
