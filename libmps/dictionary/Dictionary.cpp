@@ -138,6 +138,7 @@ std::string Dictionary::getWord(const std::string& key,
                                 const std::vector<std::string>& valid) const
 {
     const auto word = get<std::string>(key);
+    state_->choices[key] = valid;
     if (std::find(valid.begin(), valid.end(), word) == valid.end())
     {
         error(key, "unknown " + key + " '" + word + "'; valid " + key + " names are: " +
@@ -167,6 +168,7 @@ Dictionary Dictionary::subDict(const std::string& key) const
     child->yaml = value;
     child->file = state_->file;
     child->path = state_->path.empty() ? key : state_->path + "." + key;
+    child->step = key;
     state_->children.push_back(child);
     return Dictionary(child);
 }
@@ -202,6 +204,7 @@ std::vector<Dictionary> Dictionary::subDictList(const std::string& key) const
         child->file = state_->file;
         child->path = (state_->path.empty() ? key : state_->path + "." + key) + "[" +
                       std::to_string(index++) + "]";
+        child->step = "[]";
         state_->children.push_back(child);
         list.push_back(Dictionary(child));
     }
@@ -210,6 +213,7 @@ std::vector<Dictionary> Dictionary::subDictList(const std::string& key) const
 
 std::vector<std::string> Dictionary::keys() const
 {
+    state_->namesAreData = true;
     std::vector<std::string> names;
     for (const auto& entry : state_->yaml)
     {

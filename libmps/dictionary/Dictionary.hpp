@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -90,12 +91,26 @@ public:
     //- Error for the first key (here or in any sub-dictionary read) that was never asked for.
     void checkUnknownKeys() const;
 
+    //- For checking documentation against the readers (keyRecord.cpp). Keys as dotted paths
+    //  ("surfaceDetection.beta"), with list items written "[]" ("walls[].min") and the entries
+    //  of a map whose names the reader takes as data (it called keys(): probe sets, points)
+    //  written "<name>" ("sets.<name>.type").
+    //  Every key asked for so far, here and in the sub-dictionaries read, present or not.
+    std::set<std::string> keysAsked() const;
+    //- Every key in the file, in the maps the reader opened.
+    std::set<std::string> keysPresent() const;
+    //- The words read from a fixed list (getWord): the real path of each ("walls[1].type",
+    //  "sets.surgeFront.type") and the valid words.
+    std::vector<std::pair<std::string, std::vector<std::string>>> wordChoices() const;
+
     ~Dictionary();
     Dictionary(const Dictionary&);
     Dictionary& operator=(const Dictionary&);
 
-private:
+    //- Defined in DictionaryState.hpp, which only the dictionary module includes.
     struct State;
+
+private:
     explicit Dictionary(std::shared_ptr<State> state);
     YAML::Node node(const std::string& key) const;
     std::shared_ptr<State> state_;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -25,6 +26,12 @@ struct Dictionary::State
     std::string path;
     mutable std::set<std::string> used;
     mutable std::vector<std::shared_ptr<State>> children;
+    // For the documentation check (keyRecord.cpp): how this map hangs from its parent (its key,
+    // or "[]" for a list item), whether the reader took its keys as names (keys()), and the
+    // words read from a fixed list, key -> the valid words.
+    std::string step;
+    mutable bool namesAreData = false;
+    mutable std::map<std::string, std::vector<std::string>> choices;
 };
 
 namespace dictionaryDetail

@@ -21,9 +21,9 @@ namespace
 class ColumnHeight : public Probe
 {
 public:
-    ColumnHeight(const std::string& name, const Dictionary& dict)
+    ColumnHeight(const std::string& name, const Dictionary& dict, const ProbeDomain& domain)
         : name_(name),
-          origin_(dict.get<Vector>("origin")),
+          origin_(readProbePoint(dict, "origin", domain)),
           up_(dict.get<Vector>("up").normalized()),
           across_(dict.get<Vector>("across").normalized()),
           width_(dict.get<double>("width", positive())),
@@ -53,8 +53,9 @@ private:
 };
 } // namespace
 
-std::unique_ptr<Probe> makeColumnHeight(const std::string& name, const Dictionary& dict)
+std::unique_ptr<Probe> makeColumnHeight(const std::string& name, const Dictionary& dict,
+                                        const ProbeContext& context)
 {
-    return std::make_unique<ColumnHeight>(name, dict);
+    return std::make_unique<ColumnHeight>(name, dict, context.domain);
 }
 } // namespace mps

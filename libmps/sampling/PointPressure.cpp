@@ -26,8 +26,8 @@ namespace
 class PointPressure : public Probe
 {
 public:
-    explicit PointPressure(const Dictionary& dict)
-        : points_(readNamedPoints(dict, "points")),
+    explicit PointPressure(const Dictionary& dict, const ProbeDomain& domain)
+        : points_(readNamedPoints(dict, "points", domain)),
           radius_(dict.getOrDefault<double>("radius", 2.1, positive())),
           interpolation_(dict.getWordOrDefault("interpolation", "linear", {"linear", "shepard"}) ==
                                  "linear"
@@ -56,8 +56,9 @@ private:
 };
 } // namespace
 
-std::unique_ptr<Probe> makePointPressure(const std::string&, const Dictionary& dict)
+std::unique_ptr<Probe> makePointPressure(const std::string&, const Dictionary& dict,
+                                         const ProbeContext& context)
 {
-    return std::make_unique<PointPressure>(dict);
+    return std::make_unique<PointPressure>(dict, context.domain);
 }
 } // namespace mps

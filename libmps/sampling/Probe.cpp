@@ -6,11 +6,16 @@
 
 namespace mps
 {
-std::unique_ptr<Probe> makeSurgeFront(const std::string& name, const Dictionary& dict);
-std::unique_ptr<Probe> makeColumnHeight(const std::string& name, const Dictionary& dict);
-std::unique_ptr<Probe> makeWaterHeight(const std::string& name, const Dictionary& dict);
-std::unique_ptr<Probe> makePointPressure(const std::string& name, const Dictionary& dict);
-std::unique_ptr<Probe> makeWallForce(const std::string& name, const Dictionary& dict);
+std::unique_ptr<Probe> makeSurgeFront(const std::string& name, const Dictionary& dict,
+                                      const ProbeContext& context);
+std::unique_ptr<Probe> makeColumnHeight(const std::string& name, const Dictionary& dict,
+                                        const ProbeContext& context);
+std::unique_ptr<Probe> makeWaterHeight(const std::string& name, const Dictionary& dict,
+                                       const ProbeContext& context);
+std::unique_ptr<Probe> makePointPressure(const std::string& name, const Dictionary& dict,
+                                         const ProbeContext& context);
+std::unique_ptr<Probe> makeWallForce(const std::string& name, const Dictionary& dict,
+                                     const ProbeContext& context);
 std::unique_ptr<Probe> makeNumberDensityError(const std::string& name, const Dictionary& dict);
 std::unique_ptr<Probe> makeWallPenetration(const std::string& name, const Dictionary& dict);
 std::unique_ptr<Probe> makeEnergy(const std::string& name, const Dictionary& dict,
@@ -25,17 +30,18 @@ using Factory =
 //- name -> factory; the one place a new probe type is added.
 const std::map<std::string, Factory>& factories()
 {
+    //- For probes that need nothing beyond their own dictionary.
     const auto plain = [](auto make)
     {
         return [make](const std::string& name, const Dictionary& dict, const ProbeContext&)
         { return make(name, dict); };
     };
     static const std::map<std::string, Factory> table{
-        {"surgeFront", plain(makeSurgeFront)},
-        {"columnHeight", plain(makeColumnHeight)},
-        {"waterHeight", plain(makeWaterHeight)},
-        {"pressure", plain(makePointPressure)},
-        {"force", plain(makeWallForce)},
+        {"surgeFront", makeSurgeFront},
+        {"columnHeight", makeColumnHeight},
+        {"waterHeight", makeWaterHeight},
+        {"pressure", makePointPressure},
+        {"force", makeWallForce},
         {"energy", makeEnergy},
         {"numberDensityError", plain(makeNumberDensityError)},
         {"wallPenetration", plain(makeWallPenetration)},
@@ -59,14 +65,15 @@ std::unique_ptr<Probe> makeProbe(const std::string& name, const Dictionary& dict
     return factories().at(type)(name, dict, context);
 }
 
-NamedPoints readNamedPoints(const Dictionary& dict, const std::string& key)
+NamedPoints readNamedPoints(const Dictionary& dict, const std::string& key,
+                            const ProbeDomain& domain)
 {
     const Dictionary points = dict.subDict(key);
     NamedPoints result;
     for (const std::string& name : points.keys())
     {
         result.names.push_back(name);
-        result.points.push_back(points.get<Vector>(name));
+        result.points.push_back(readProbePoint(points, name, domain));
     }
     if (result.names.empty())
     {

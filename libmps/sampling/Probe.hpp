@@ -15,6 +15,7 @@
 //  Every set also takes `timeFilter` (TimeFilter.hpp).
 #include "dictionary/Dictionary.hpp"
 #include "particles/Particles.hpp"
+#include "sampling/probeDomain.hpp"
 
 #include <memory>
 #include <string>
@@ -28,6 +29,8 @@ struct ProbeContext
 {
     double rho = 1000;
     Vector g = Vector(0, 0, -9.81);
+    //- Where probe points may lie (probeDomain.hpp); unbounded when not known.
+    ProbeDomain domain;
 };
 
 class Probe
@@ -47,11 +50,13 @@ const std::vector<std::string>& probeTypeNames();
 std::unique_ptr<Probe> makeProbe(const std::string& name, const Dictionary& dict,
                                  const ProbeContext& context = {});
 
-//- A map of named points (`points: {P1: [x, y, z], ...}`) in file order; an error when empty.
+//- A map of named points (`points: {P1: [x, y, z], ...}`) in file order; an error when empty or
+//  when a point lies outside domain.
 struct NamedPoints
 {
     std::vector<std::string> names;
     std::vector<Vector> points;
 };
-NamedPoints readNamedPoints(const Dictionary& dict, const std::string& key);
+NamedPoints readNamedPoints(const Dictionary& dict, const std::string& key,
+                            const ProbeDomain& domain);
 } // namespace mps

@@ -21,6 +21,21 @@ ProbeContext readProbeContext(const CaseFolder& caseFolder)
     return context;
 }
 
+std::vector<ProbeSet> readProbeSets(const Dictionary& sampleDict, const ProbeContext& context)
+{
+    std::vector<ProbeSet> result;
+    const Dictionary sets = sampleDict.subDict("sets");
+    for (const std::string& name : sets.keys())
+    {
+        const Dictionary set = sets.subDict(name);
+        result.push_back(
+            {name, makeProbe(name, set, context),
+             TimeFilter(set.getOrDefault<double>("timeFilter", 0.0, nonNegative()))});
+    }
+    sampleDict.checkUnknownKeys();
+    return result;
+}
+
 Sampler::Sampler(const CaseFolder& caseFolder, double startTime, SamplerOptions options)
     : options_(options)
 {
@@ -29,21 +44,14 @@ Sampler::Sampler(const CaseFolder& caseFolder, double startTime, SamplerOptions 
     {
         return;
     }
-    const ProbeContext context = readProbeContext(caseFolder);
-    const Dictionary dict = Dictionary::fromFile(file);
-    const Dictionary sets = dict.subDict("sets");
-    for (const std::string& name : sets.keys())
+    ProbeContext context = readProbeContext(caseFolder);
+    context.domain = options_.domain;
+    for (ProbeSet& set : readProbeSets(Dictionary::fromFile(file), context))
     {
-        const Dictionary set = sets.subDict(name);
-        ProbeFile entry{makeProbe(name, set, context),
-                        TimeFilter(set.getOrDefault<double>("timeFilter", 0.0, nonNegative())),
-                        {},
-                        {}};
-        const auto folder = caseFolder.root() / "postProcessing" / name / timeName(startTime);
-        entry.path = folder / (name + ".csv");
-        probes_.push_back(std::move(entry));
+        const auto folder = caseFolder.root() / "postProcessing" / set.name / timeName(startTime);
+        const auto path = folder / (set.name + ".csv");
+        probes_.push_back({std::move(set), path, {}});
     }
-    dict.checkUnknownKeys();
     //- Files are opened only once every set is known to be valid: a typo leaves no empty CSV.
     for (auto& entry : probes_)
     {
@@ -59,7 +67,7 @@ Sampler::Sampler(const CaseFolder& caseFolder, double startTime, SamplerOptions 
             throw Error("cannot write " + entry.path.string());
         }
         entry.csv << "time";
-        for (const auto& column : entry.probe->columns())
+        for (const auto& column : entry.set.probe->columns())
         {
             entry.csv << ',' << column;
         }
@@ -76,7 +84,7 @@ void Sampler::sample(const Particles& particles, double time, double l0)
     for (auto& entry : probes_)
     {
         entry.csv << format("%.10g", time);
-        for (const double value : entry.filter.apply(time, entry.probe->sample(particles, l0)))
+        for (const double value : entry.set.filter.apply(time, entry.set.probe->sample(particles, l0)))
         {
             entry.csv << format(",%.10g", value);
         }

@@ -35,7 +35,20 @@ struct SamplerOptions
     long every = 1;
     //- False: an existing CSV is an error rather than replaced (mpsSample without -overwrite).
     bool overwrite = true;
+    //- Where probe points may lie (probeDomainOf the particles); unbounded: not checked.
+    ProbeDomain domain = {};
 };
+
+//- A probe set of sampleDict: its name, its probe and its time filter.
+struct ProbeSet
+{
+    std::string name;
+    std::unique_ptr<Probe> probe;
+    TimeFilter filter;
+};
+
+//- Every set of a sampleDict, every key checked (the reader of etc/caseDicts/annotated/sampleDict).
+std::vector<ProbeSet> readProbeSets(const Dictionary& sampleDict, const ProbeContext& context);
 
 class Sampler
 {
@@ -52,8 +65,7 @@ public:
 private:
     struct ProbeFile
     {
-        std::unique_ptr<Probe> probe;
-        TimeFilter filter;
+        ProbeSet set;
         std::filesystem::path path;
         std::ofstream csv;
     };

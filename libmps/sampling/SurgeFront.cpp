@@ -19,9 +19,9 @@ namespace
 class SurgeFront : public Probe
 {
 public:
-    SurgeFront(const std::string& name, const Dictionary& dict)
+    SurgeFront(const std::string& name, const Dictionary& dict, const ProbeDomain& domain)
         : name_(name),
-          origin_(dict.get<Vector>("origin")),
+          origin_(readProbePoint(dict, "origin", domain)),
           direction_(dict.get<Vector>("direction")),
           maxGap_(dict.getOrDefault<int>("maxGap", 2, nonNegativeInteger()))
     {
@@ -47,8 +47,9 @@ private:
 };
 } // namespace
 
-std::unique_ptr<Probe> makeSurgeFront(const std::string& name, const Dictionary& dict)
+std::unique_ptr<Probe> makeSurgeFront(const std::string& name, const Dictionary& dict,
+                                      const ProbeContext& context)
 {
-    return std::make_unique<SurgeFront>(name, dict);
+    return std::make_unique<SurgeFront>(name, dict, context.domain);
 }
 } // namespace mps

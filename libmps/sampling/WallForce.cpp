@@ -39,16 +39,33 @@ struct WallGroup
     }
 };
 
+bool overlaps(const WallGroup& group, const ProbeDomain& domain)
+{
+    for (int d = 0; d < domain.dimension; ++d)
+    {
+        if (group.max[d] < domain.low[d] || group.min[d] > domain.high[d])
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
 class WallForce : public Probe
 {
 public:
-    explicit WallForce(const Dictionary& dict)
+    WallForce(const Dictionary& dict, const ProbeDomain& domain)
     {
         const Dictionary groups = dict.subDict("groups");
         for (const std::string& name : groups.keys())
         {
             const Dictionary group = groups.subDict(name);
             groups_.push_back({name, group.get<Vector>("min"), group.get<Vector>("max")});
+            if (!overlaps(groups_.back(), domain))
+            {
+                group.error("min", "the box lies outside the domain, the walls' bounding box " +
+                                       domain.describe() + ": it holds no wall particle");
+            }
         }
         if (groups_.empty())
         {
@@ -153,8 +170,9 @@ private:
 };
 } // namespace
 
-std::unique_ptr<Probe> makeWallForce(const std::string&, const Dictionary& dict)
+std::unique_ptr<Probe> makeWallForce(const std::string&, const Dictionary& dict,
+                                     const ProbeContext& context)
 {
-    return std::make_unique<WallForce>(dict);
+    return std::make_unique<WallForce>(dict, context.domain);
 }
 } // namespace mps

@@ -28,8 +28,8 @@ namespace
 class WaterHeight : public Probe
 {
 public:
-    explicit WaterHeight(const Dictionary& dict)
-        : gauges_(readNamedPoints(dict, "gauges")),
+    explicit WaterHeight(const Dictionary& dict, const ProbeDomain& domain)
+        : gauges_(readNamedPoints(dict, "gauges", domain)),
           up_(dict.get<Vector>("up")),
           radius_(dict.getOrDefault<double>("radius", 1.0, positive())),
           maxGap_(dict.getOrDefault<int>("maxGap", 2, nonNegativeInteger()))
@@ -67,8 +67,9 @@ private:
 };
 } // namespace
 
-std::unique_ptr<Probe> makeWaterHeight(const std::string&, const Dictionary& dict)
+std::unique_ptr<Probe> makeWaterHeight(const std::string&, const Dictionary& dict,
+                                       const ProbeContext& context)
 {
-    return std::make_unique<WaterHeight>(dict);
+    return std::make_unique<WaterHeight>(dict, context.domain);
 }
 } // namespace mps

@@ -18,7 +18,10 @@ std::vector<std::filesystem::path> sampleTimeFolders(const CaseFolder& caseFolde
     }
     const double l0 = Dictionary::fromFile(caseFolder.system("particleGenDict"))
                           .get<double>("spacing", positive());
-    Sampler sampler(caseFolder, times.front(), {1, overwrite});
+    // Probe points are checked against the walls of the first state sampled.
+    const ProbeDomain domain =
+        probeDomainOf(readParticles(caseFolder.particleFile(times.front())).particles);
+    Sampler sampler(caseFolder, times.front(), {1, overwrite, domain});
     if (!sampler.active())
     {
         throw Error(caseFolder.system("sampleDict").string() + ": not found: nothing to sample");

@@ -62,6 +62,10 @@ public:
     const MpsParameters& parameters() const { return parameters_; }
     const SchemeSettings& schemes() const { return schemes_; }
     const PressureSolver& solver() const { return *solver_; }
+    //- The last step's pressure system and its solution (before any clipping), for the fault
+    //  check of an unconverged solve (simulation/physicsFault.hpp).
+    const PressurePoissonSystem& pressureSystem() const { return system_; }
+    const Eigen::VectorXd& pressureSolution() const { return pressureUnknowns_; }
 
 private:
     void sortByCell(Particles& particles);

@@ -7,8 +7,10 @@
 #include "core/wallClock.hpp"
 #include "io/ParticleFile.hpp"
 #include "simulation/physicsFault.hpp"
+#include "simulation/RunControl.hpp"
 #include "simulation/readParameters.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mps
@@ -17,25 +19,18 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
     : case_(caseFolder), maxSteps_(maxSteps)
 {
     const Dictionary controlDict = Dictionary::fromFile(case_.system("controlDict"));
-    controlDict.found("application");
-    if (controlDict.found("threads"))
+    const RunControl control = readRunControl(controlDict); // every key checked now
+    if (control.threads)
     {
-        setThreadCount(controlDict.get<int>("threads", positiveInteger()));
+        setThreadCount(*control.threads);
     }
-    progressInterval_ = controlDict.getOrDefault<double>("progressInterval", 1.0, nonNegative());
-    const std::string startFrom =
-        controlDict.getWordOrDefault("startFrom", "startTime", {"startTime", "latestTime"});
-    startTime_ = controlDict.getOrDefault<double>("startTime", 0.0, nonNegative());
-    if (startFrom == "latestTime")
+    progressInterval_ = control.progressInterval;
+    startTime_ = control.startTime;
+    if (control.fromLatestTime)
     {
         startTime_ = case_.latestTime().value_or(startTime_);
     }
-    time_ = std::make_unique<TimeControl>(controlDict, startTime_); // checks its keys now
-    //- In-run probes every N steps (sampling/Sampler.hpp); 1 samples every step.
-    const long sampleEvery = controlDict.getOrDefault<int>("sampleEvery", 1, positiveInteger());
-    // 0 (absent): derived from the walls' height below.
-    const double maxSpeed = controlDict.getOrDefault<double>("maxSpeed", 0.0, positive());
-    controlDict.checkUnknownKeys();
+    faultLimits_ = control.faults;
 
     ParticleState state = readParticles(case_.particleFile(startTime_));
     particles_ = std::move(state.particles);
@@ -47,8 +42,12 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
     const Vector& g = step_->parameters().g;
     domain_ = domainOf(particles_, g);
     const double freeFall = std::sqrt(2 * g.norm() * domain_.wallHeight);
-    maxSpeed_ = maxSpeed > 0 ? maxSpeed : freeFall > 0 ? 10 * freeFall : 1e300;
-    sampler_ = std::make_unique<Sampler>(case_, startTime_, SamplerOptions{sampleEvery});
+    if (faultLimits_.maxSpeed == 0)
+    {
+        faultLimits_.maxSpeed = freeFall > 0 ? 10 * freeFall : 1e300;
+    }
+    sampler_ = std::make_unique<Sampler>(
+        case_, startTime_, SamplerOptions{control.sampleEvery, true, probeDomainOf(particles_)});
     step_->updateNumberDensity(particles_);
     // The first step's dt comes from the state read, exactly as if the run had gone on.
     lastReport_.maxFluidSpeed = maxFluidSpeed(particles_);
@@ -67,10 +66,7 @@ void Simulation::advance()
     lastGoodTime_ = time_->time();
     lastDeltaT_ = time_->nextDeltaT(lastReport_.maxFluidSpeed, step_->parameters().l0);
     lastReport_ = step_->advance(particles_, lastDeltaT_, phaseTimes_);
-    if (const auto fault = physicsFault(particles_, maxSpeed_))
-    {
-        stopOnFault(*fault);
-    }
+    checkPhysics();
     if (const std::size_t removed = removeParticlesOutside(particles_, domain_))
     {
         removedParticles_ += removed;
@@ -83,7 +79,32 @@ void Simulation::advance()
     if (!lastReport_.solver.converged)
     {
         ++unconvergedSolves_;
+        worstResidual_ = std::max(worstResidual_, lastReport_.solver.residual);
     }
+}
+
+//- The checks of physicsFault.hpp. Every fault of the step is reported: crowding (cause) and
+//  speed (effect) often come together, and the first alone would hide the other.
+void Simulation::checkPhysics()
+{
+    const double n0 = step_->parameters().reference.n0;
+    std::string faults;
+    for (const auto& fault :
+         {physicsFault(particles_, faultLimits_.maxSpeed),
+          pressureSolveFault(particles_, lastReport_.solver, step_->pressureSystem(),
+                             step_->pressureSolution(), faultLimits_.maxPressureResidual),
+          numberDensityFault(particles_, n0, faultLimits_.maxNumberDensityRatio)})
+    {
+        if (fault)
+        {
+            faults += (faults.empty() ? "" : "\n") + *fault;
+        }
+    }
+    if (!faults.empty())
+    {
+        stopOnFault(faults);
+    }
+    maxNumberDensityRatio_ = std::max(maxNumberDensityRatio_, maxNumberDensityRatio(particles_, n0));
 }
 
 void Simulation::stopOnFault(const std::string& fault)

@@ -9,6 +9,7 @@
 #include "particles/Particles.hpp"
 #include "sampling/Sampler.hpp"
 #include "simulation/Domain.hpp"
+#include "simulation/physicsFault.hpp"
 #include "scheme/SemiImplicitStep.hpp"
 #include "time/TimeControl.hpp"
 
@@ -41,6 +42,7 @@ public:
     const Particles& particles() const { return particles_; }
 
 private:
+    void checkPhysics();
     [[noreturn]] void stopOnFault(const std::string& fault);
 
     CaseFolder case_;
@@ -50,7 +52,7 @@ private:
     std::unique_ptr<SemiImplicitStep> step_;
     std::unique_ptr<Sampler> sampler_;
     Domain domain_;
-    double maxSpeed_ = 1e300;
+    FaultLimits faultLimits_;
     std::size_t removedParticles_ = 0;
     Particles lastGood_; // the state before the present step, written if the step goes wrong
     double lastGoodTime_ = 0;
@@ -65,5 +67,7 @@ private:
     long stepsRun_ = 0;
     long unconvergedSolves_ = 0;
     double iterationsTotal_ = 0;
+    double worstResidual_ = 0;         // of the solves that missed their tolerance
+    double maxNumberDensityRatio_ = 0; // the largest fluid n*/n0 of the run
 };
 } // namespace mps

@@ -48,7 +48,10 @@ std::string Simulation::header() const
                        time_->time(), time_->endTime(), time_->deltaT(), time_->writeInterval());
     }
     text += "Domain      " + domain_.describe() +
-            format(" (fluid leaving it is removed); maxSpeed %g m/s\n", maxSpeed_);
+            format(" (fluid leaving it is removed)\n");
+    text += format("Faults      stop at speed > %g m/s, PPE residual > %g, n*/n0 > %g\n",
+                   faultLimits_.maxSpeed, faultLimits_.maxPressureResidual,
+                   faultLimits_.maxNumberDensityRatio);
     text += format("Threads     %d\n", threadCount());
     return text;
 }
@@ -93,8 +96,11 @@ std::string Simulation::summary() const
                    particles_.size());
     text += format("Removed     %zu fluid particles that left the domain (%zu fluid remain)\n",
                    removedParticles_, particles_.countByType()[0]);
-    text += format("PPE         %.1f iterations per step, %ld solves not converged\n",
+    text += format("PPE         %.1f iterations per step, %ld solves not converged",
                    stepsRun_ > 0 ? iterationsTotal_ / stepsRun_ : 0.0, unconvergedSolves_);
+    text += unconvergedSolves_ > 0 ? format(" (worst residual %.3g)\n", worstResidual_)
+                                   : std::string("\n");
+    text += format("Density     largest fluid n*/n0 %.4g\n", maxNumberDensityRatio_);
     text += format("Phases      neighbours %.1f%%  explicit %.1f%%  PPE assembly %.1f%%  "
                    "PPE solve %.1f%%  correction %.1f%%  output %.1f%%\n",
                    100 * t.neighbours / total, 100 * t.explicitPart / total,

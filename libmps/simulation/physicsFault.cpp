@@ -17,17 +17,55 @@ bool finite(const Vector& v) { return v.allFinite(); }
 
 std::string describeParticle(const Particles& p, std::size_t i)
 {
-    return format("    id %lld at (%g %g %g) m, velocity (%g %g %g) m/s, pressure %g Pa, "
-                  "number density %g\n",
-                  static_cast<long long>(p.id[i]), p.position[i][0], p.position[i][1],
+    return format("    id %lld (%s) at (%g %g %g) m, velocity (%g %g %g) m/s, pressure %g Pa, "
+                  "number density %g",
+                  static_cast<long long>(p.id[i]), name(p.type[i]), p.position[i][0], p.position[i][1],
                   p.position[i][2], p.velocity[i][0], p.velocity[i][1], p.velocity[i][2],
                   p.pressure[i], p.numberDensity[i]);
 }
+
+//- (badness, particle index), worst first; non-finite badness sorts first.
+using Ranking = std::vector<std::pair<double, std::size_t>>;
+
+void sortWorstFirst(Ranking& bad)
+{
+    const auto key = [](double v) { return std::isnan(v) ? INFINITY : v; };
+    std::sort(bad.begin(), bad.end(),
+              [&](const auto& a, const auto& b) { return key(a.first) > key(b.first); });
+}
+
+//- The first worstShown particles of bad, one line each, with extra(i, badness) appended.
+template<class Extra>
+std::string listWorst(const Particles& particles, const Ranking& bad, const Extra& extra)
+{
+    std::string text;
+    for (std::size_t k = 0; k < std::min(worstShown, bad.size()); ++k)
+    {
+        text += describeParticle(particles, bad[k].second) + extra(bad[k].first) + "\n";
+    }
+    return text;
+}
+
+double limitOrDefault(const Dictionary& dict, const std::string& key, double value)
+{
+    return dict.getOrDefault<double>(key, value, positive());
+}
 } // namespace
+
+FaultLimits readFaultLimits(const Dictionary& controlDict)
+{
+    FaultLimits limits;
+    limits.maxSpeed = limitOrDefault(controlDict, "maxSpeed", 0.0);
+    limits.maxPressureResidual =
+        limitOrDefault(controlDict, "maxPressureResidual", limits.maxPressureResidual);
+    limits.maxNumberDensityRatio = controlDict.getOrDefault<double>(
+        "maxNumberDensityRatio", limits.maxNumberDensityRatio, atLeast(1.0));
+    return limits;
+}
 
 std::optional<std::string> physicsFault(const Particles& particles, double maxSpeed)
 {
-    std::vector<std::pair<double, std::size_t>> bad; // (badness, index)
+    Ranking bad;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (!particles.isFluid(i))
@@ -46,16 +84,82 @@ std::optional<std::string> physicsFault(const Particles& particles, double maxSp
     {
         return std::nullopt;
     }
-    std::sort(bad.begin(), bad.end(), [](const auto& a, const auto& b) { return a > b; });
-    std::string text = format("%zu fluid particles are not finite or faster than maxSpeed "
-                              "%g m/s; the worst:\n",
-                              bad.size(), maxSpeed);
-    for (std::size_t k = 0; k < std::min(worstShown, bad.size()); ++k)
+    sortWorstFirst(bad);
+    return format("%zu fluid particles are not finite or faster than maxSpeed %g m/s; the "
+                  "worst:\n",
+                  bad.size(), maxSpeed) +
+           listWorst(particles, bad, [](double) { return std::string(); }) +
+           "Advice: a smaller deltaT or maxCo (controlDict), the collision model or the mixed "
+           "source term (mpsSchemes), or a larger maxSpeed if such speeds are physical.";
+}
+
+std::optional<std::string> pressureSolveFault(const Particles& particles,
+                                              const SolverReport& report,
+                                              const PressurePoissonSystem& system,
+                                              const Eigen::VectorXd& x, double maxResidual)
+{
+    if (report.converged && std::isfinite(report.residual))
     {
-        text += describeParticle(particles, bad[k].second);
+        return std::nullopt;
     }
-    text += "Advice: a smaller deltaT or maxCo (controlDict), the collision model or the mixed "
-            "source term (mpsSchemes), or a larger maxSpeed if such speeds are physical.";
-    return text;
+    if (std::isfinite(report.residual) && report.residual <= maxResidual)
+    {
+        return std::nullopt; // a small miss: counted in the summary, not fatal
+    }
+    const Eigen::VectorXd residual = system.rhs() - system.matrix() * x;
+    Ranking bad;
+    for (Eigen::Index k = 0; k < residual.size(); ++k)
+    {
+        bad.emplace_back(std::abs(residual[k]), system.particleOf(static_cast<std::size_t>(k)));
+    }
+    sortWorstFirst(bad);
+    return format("the pressure Poisson equation did not converge: relative residual %g after "
+                  "%d iterations, above maxPressureResidual %g (%zu unknowns); the particles "
+                  "of the largest residuals |b - A P|_i:\n",
+                  report.residual, report.iterations, maxResidual, system.unknownCount()) +
+           listWorst(particles, bad,
+                     [](double r) { return format(", residual %g Pa/m^2", r); }) +
+           "Advice: a larger maxIter or another preconditioner or solver (mpsSolution); if the "
+           "number densities are far from n0 the system is ill-conditioned: a smaller deltaT or "
+           "maxCo (controlDict), or the mixed sourceTerm (mpsSchemes).";
+}
+
+std::optional<std::string> numberDensityFault(const Particles& particles, double n0,
+                                              double maxRatio)
+{
+    Ranking bad;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const double ratio = particles.numberDensity[i] / n0;
+        if (particles.isFluid(i) && !(ratio <= maxRatio))
+        {
+            bad.emplace_back(ratio, i);
+        }
+    }
+    if (bad.empty())
+    {
+        return std::nullopt;
+    }
+    sortWorstFirst(bad);
+    return format("%zu fluid particles are crowded: number density n* above "
+                  "maxNumberDensityRatio %g n0 (n0 = %g); the worst:\n",
+                  bad.size(), maxRatio, n0) +
+           listWorst(particles, bad, [](double r) { return format(" (n*/n0 = %.3g)", r); }) +
+           "Advice: a smaller deltaT or maxCo (controlDict), the mixed sourceTerm or the "
+           "collision model (mpsSchemes); a larger maxNumberDensityRatio if such compression "
+           "is expected.";
+}
+
+double maxNumberDensityRatio(const Particles& particles, double n0)
+{
+    double largest = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.isFluid(i))
+        {
+            largest = std::max(largest, particles.numberDensity[i] / n0);
+        }
+    }
+    return largest;
 }
 } // namespace mps

@@ -100,7 +100,7 @@ TEST(Energy, KineticAndPotentialOfKnownParticles)
     particles.add(Vector(0, 3, 0), ParticleType::fluid);
     particles.add(Vector(0, 9, 0), ParticleType::wall); // not fluid: no energy
     particles.velocity[0] = Vector(3, 4, 0);
-    const ProbeContext context{1000, Vector(0, -10, 0)};
+    const ProbeContext context{1000, Vector(0, -10, 0), {}};
     const auto energy = probe("type: energy", context);
     const auto e = energy->sample(particles, 0.1);
     const double m = 1000 * 0.1 * 0.1;
