@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -34,6 +35,39 @@ Dictionary Dictionary::fromFile(const std::filesystem::path& file)
     return fromString(text.str(), file.string());
 }
 
+namespace
+{
+//- yaml-cpp keeps a repeated key and answers with the first: an edit lower in the file would be
+//  silently ignored, so a repeated key is an error in every map of the file.
+void checkRepeatedKeys(const YAML::Node& node, const std::string& file)
+{
+    if (node.IsSequence())
+    {
+        for (const auto& item : node)
+        {
+            checkRepeatedKeys(item, file);
+        }
+    }
+    if (!node.IsMap())
+    {
+        return;
+    }
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& entry : node)
+    {
+        const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+        const auto [first, inserted] = seen.emplace(key, entry.first.Mark());
+        if (!inserted)
+        {
+            throw InputError(markText(file, entry.first.Mark()),
+                             "key '" + key + "' appears twice (first at " +
+                                 markText(file, first->second) + ")");
+        }
+        checkRepeatedKeys(entry.second, file);
+    }
+}
+} // namespace
+
 Dictionary Dictionary::fromString(const std::string& text, const std::string& name)
 {
     auto state = std::make_shared<State>();
@@ -56,6 +90,7 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& na
                          "expected a dictionary of 'key: value' entries, found " +
                              describe(state->yaml));
     }
+    checkRepeatedKeys(state->yaml, name);
     return Dictionary(state);
 }
 

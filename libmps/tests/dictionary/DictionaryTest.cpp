@@ -63,6 +63,17 @@ TEST(Dictionary, unknownKeySuggestsNearest)
               "ctl:2:1: unknown key 'writeIntervall'; did you mean 'writeInterval'?");
 }
 
+TEST(Dictionary, aRepeatedKeyIsAnError)
+{
+    // yaml-cpp would answer 1 and ignore the edit on line 3.
+    EXPECT_EQ(errorOf([] { mps::Dictionary::fromString("endTime: 1\nmaxCo: 0.2\nendTime: 2\n",
+                                                        "ctl"); }),
+              "ctl:3:1: key 'endTime' appears twice (first at ctl:1:1)");
+    EXPECT_EQ(errorOf([] { mps::Dictionary::fromString("walls:\n  - {name: a, name: b}\n",
+                                                        "gen"); }),
+              "gen:2:15: key 'name' appears twice (first at gen:2:6)");
+}
+
 TEST(Dictionary, malformedYamlNamesThePlace)
 {
     const std::string message =
