@@ -90,4 +90,17 @@ std::array<std::size_t, 3> Particles::countByType() const
     }
     return counts;
 }
+ParticleBox wallBoundingBox(const Particles& particles)
+{
+    ParticleBox box;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (!particles.isFluid(i))
+        {
+            box.low = box.low.cwiseMin(particles.position[i]);
+            box.high = box.high.cwiseMax(particles.position[i]);
+        }
+    }
+    return box;
+}
 } // namespace mps

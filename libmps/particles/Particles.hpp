@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <cmath>
 #include <vector>
 
 namespace mps
@@ -47,4 +48,13 @@ struct Particles
 
 //- The largest fluid speed |u|: the Courant limit of the next step is taken from it.
 Scalar maxFluidSpeed(const Particles& particles);
+
+//- The axis-aligned box around the wall and dummy particles; empty (low > high) without any.
+struct ParticleBox
+{
+    Vector low = Vector::Constant(INFINITY);
+    Vector high = Vector::Constant(-INFINITY);
+    bool empty() const { return (low.array() > high.array()).any(); }
+};
+ParticleBox wallBoundingBox(const Particles& particles);
 } // namespace mps

@@ -44,21 +44,11 @@ ProbeDomain probeDomainOf(const Particles& particles)
 {
     ProbeDomain domain;
     domain.dimension = particles.dimension;
-    Vector low = Vector::Constant(INFINITY), high = Vector::Constant(-INFINITY);
-    bool anyWall = false;
-    for (std::size_t i = 0; i < particles.size(); ++i)
+    const ParticleBox box = wallBoundingBox(particles);
+    if (!box.empty())
     {
-        if (!particles.isFluid(i))
-        {
-            low = low.cwiseMin(particles.position[i]);
-            high = high.cwiseMax(particles.position[i]);
-            anyWall = true;
-        }
-    }
-    if (anyWall)
-    {
-        domain.low = low;
-        domain.high = high;
+        domain.low = box.low;
+        domain.high = box.high;
     }
     return domain;
 }

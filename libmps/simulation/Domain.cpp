@@ -26,21 +26,12 @@ std::string Domain::describe() const
 Domain domainOf(const Particles& particles, const Vector& g)
 {
     Domain domain;
-    Vector low = Vector::Constant(unbounded), high = Vector::Constant(-unbounded);
-    bool anyWall = false;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (!particles.isFluid(i))
-        {
-            low = low.cwiseMin(particles.position[i]);
-            high = high.cwiseMax(particles.position[i]);
-            anyWall = true;
-        }
-    }
-    if (!anyWall)
+    const ParticleBox box = wallBoundingBox(particles);
+    if (box.empty())
     {
         return domain;
     }
+    const Vector low = box.low, high = box.high;
     if (g.norm() > 0)
     {
         domain.wallHeight = (high - low).cwiseAbs().dot(g.cwiseAbs()) / g.norm();
