@@ -115,6 +115,17 @@ TEST_F(readParticlesError, garbageFile)
     expectInputError(write("this is not a particle file\n\x01\x02\x03"), {"not a VTK XML"});
 }
 
+//- Found by fuzz/fuzzParticleFile: a header declaring 1.4e9 cells made VTK ask for 11.5 GB
+//  before reading anything. More points or cells than the file has bytes is refused first.
+TEST_F(readParticlesError, countsLargerThanTheFileAreRefusedBeforeReading)
+{
+    std::string text = asciiVtu();
+    const std::string piece = "NumberOfPoints=\"2\" NumberOfCells=\"2\"";
+    text.replace(text.find(piece), piece.size(),
+                 "NumberOfPoints=\"2\" NumberOfCells=\"1441590576\"");
+    expectInputError(write(text), {"corrupt .vtu header", "NumberOfCells = 1441590576"});
+}
+
 TEST_F(readParticlesError, truncatedFile)
 {
     const std::string text = asciiVtu();
