@@ -2,64 +2,20 @@
 //- Our parallel PCG against Eigen's ConjugateGradient on the same PPE matrices: the same
 //  iterations (ours counts the matrix products, Eigen does not count the last one) and the same
 //  answer to 1e-10 relative; and bitwise the same answer with one thread and with two.
+#include "JitteredBlock.hpp"
+
 #include "core/Parallel.hpp"
-#include "kernel/ReferenceValues.hpp"
-#include "neighbour/CellList.hpp"
-#include "operators/numberDensity.hpp"
-#include "boundary/surfaceDetection.hpp"
-#include "pressure/PressurePoissonSystem.hpp"
 #include "pressure/conjugateGradient.hpp"
-#include "pressure/groundIsolatedGroups.hpp"
-#include "pressure/pressurePoissonSource.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <gtest/gtest.h>
-
-#include <random>
 
 namespace
 {
 //- The PPE of a jittered cube of side particles (free surface all around) at radius reLap l0.
 mps::PressurePoissonSystem jitteredCube(int side, double reLap)
 {
-    const double l0 = 0.01;
-    std::mt19937 random(7);
-    std::uniform_real_distribution<double> jitter(-0.1 * l0, 0.1 * l0);
-    mps::Particles particles;
-    for (int k = 0; k < side; ++k)
-        for (int j = 0; j < side; ++j)
-            for (int i = 0; i < side; ++i)
-            {
-                particles.add(mps::Vector(i * l0 + jitter(random), j * l0 + jitter(random),
-                                          k * l0 + jitter(random)),
-                              mps::ParticleType::fluid);
-            }
-    mps::MpsParameters parameters;
-    parameters.l0 = l0;
-    parameters.reNumberDensity = parameters.reGradient = 2.1 * l0;
-    parameters.reLaplacian = reLap * l0;
-    parameters.reference = mps::referenceValues(3, l0, 2.1 * l0, 2.1 * l0, reLap * l0);
-    mps::CellList cells;
-    mps::NeighbourList neighbours;
-    const std::vector<char> all(particles.size(), 1);
-    cells.build(particles.position, parameters.largestRadius(), 3);
-    neighbours.build(particles.position, cells, parameters.largestRadius(), all);
-    mps::numberDensity(neighbours, parameters.reNumberDensity, all, particles.numberDensity);
-    std::vector<char> surface;
-    mps::detectSurface(particles.numberDensity, 0.97, parameters.reference.n0, all, surface);
-    std::vector<char> unknown(particles.size());
-    std::vector<double> source(particles.size());
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        unknown[i] = !surface[i];
-        source[i] = mps::pressurePoissonSource(particles.numberDensity[i],
-                                               parameters.reference.n0, 1000.0, 1e-3);
-    }
-    mps::groundIsolatedGroups(particles, neighbours, parameters.reLaplacian, unknown);
-    mps::PressurePoissonSystem system;
-    system.setUnknowns(unknown);
-    system.assemble(particles, neighbours, source, parameters);
-    return system;
+    return mps::test::JitteredBlock(side, reLap, 7).system;
 }
 
 class ConjugateGradient : public ::testing::TestWithParam<double>

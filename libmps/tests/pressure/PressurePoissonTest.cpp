@@ -1,68 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //- The PPE matrix of a disturbed block of fluid with a free surface is symmetric with a
 //  positive diagonal, and the iterative (PCG) and direct (CHOLMOD) solutions agree.
-#include "boundary/surfaceDetection.hpp"
+#include "JitteredBlock.hpp"
+
 #include "dictionary/Dictionary.hpp"
-#include "kernel/ReferenceValues.hpp"
-#include "neighbour/CellList.hpp"
-#include "operators/numberDensity.hpp"
-#include "pressure/PressurePoissonSystem.hpp"
 #include "pressure/PressureSolver.hpp"
-#include "pressure/groundIsolatedGroups.hpp"
-#include "pressure/pressurePoissonSource.hpp"
 
 #include <gtest/gtest.h>
 
-#include <random>
-
 namespace
 {
-struct Block
+//- An 8^3 block: about 500 particles, surface all around.
+struct Block : mps::test::JitteredBlock
 {
-    mps::Particles particles;
-    mps::MpsParameters parameters;
-    mps::PressurePoissonSystem system;
-    std::size_t grounded = 0;
-
-    explicit Block(double reLap)
-    {
-        const double l0 = 0.01;
-        std::mt19937 random(42);
-        std::uniform_real_distribution<double> jitter(-0.1 * l0, 0.1 * l0);
-        for (int k = 0; k < 8; ++k)
-            for (int j = 0; j < 8; ++j)
-                for (int i = 0; i < 8; ++i)
-                {
-                    const mps::Vector x(i * l0 + jitter(random), j * l0 + jitter(random),
-                                        k * l0 + jitter(random));
-                    particles.add(x, mps::ParticleType::fluid);
-                }
-        parameters.l0 = l0;
-        parameters.reNumberDensity = parameters.reGradient = 2.1 * l0;
-        parameters.reLaplacian = reLap * l0;
-        parameters.reference = mps::referenceValues(3, l0, 2.1 * l0, 2.1 * l0, reLap * l0);
-
-        mps::CellList cells;
-        mps::NeighbourList neighbours;
-        const std::vector<char> all(particles.size(), 1);
-        cells.build(particles.position, parameters.largestRadius(), 3);
-        neighbours.build(particles.position, cells, parameters.largestRadius(), all);
-        mps::numberDensity(neighbours, parameters.reNumberDensity, all, particles.numberDensity);
-        std::vector<char> surface;
-        mps::detectSurface(particles.numberDensity, 0.97, parameters.reference.n0, all, surface);
-        std::vector<char> unknown(particles.size());
-        std::vector<double> source(particles.size());
-        for (std::size_t i = 0; i < particles.size(); ++i)
-        {
-            unknown[i] = !surface[i];
-            source[i] = mps::pressurePoissonSource(particles.numberDensity[i],
-                                                   parameters.reference.n0, 1000.0, 1e-3);
-        }
-        grounded = mps::groundIsolatedGroups(particles, neighbours, parameters.reLaplacian,
-                                             unknown);
-        system.setUnknowns(unknown);
-        system.assemble(particles, neighbours, source, parameters);
-    }
+    explicit Block(double reLap) : JitteredBlock(8, reLap, 42) {}
 };
 
 double relativeDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& b)
