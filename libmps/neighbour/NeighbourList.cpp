@@ -22,7 +22,12 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
     // Each block of rows searches into its own buffer, which then holds its rows.
     parallelFor(blocks, [&](std::size_t b)
     {
-        auto& buffer = blockPairs_[b];
+        // Filled through a vector on this thread's stack, swapped in and out: the headers of
+        // blockPairs_ share cache lines, and the threads work on neighbouring blocks, so
+        // push_back on blockPairs_[b] itself wrote a line the other thread was writing too
+        // (false sharing: the search took 50 % more processor time on 2 threads than on 1).
+        std::vector<Neighbour> buffer;
+        buffer.swap(blockPairs_[b]);
         buffer.clear();
         const std::size_t end = std::min(n, (b + 1) * rowsPerBlock);
         for (std::size_t i = b * rowsPerBlock; i < end; ++i)
@@ -43,6 +48,7 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
             });
         }
         begin_[end + b] = static_cast<std::uint32_t>(buffer.size());
+        buffer.swap(blockPairs_[b]);
     });
 }
 
