@@ -116,8 +116,11 @@ SparseMatrix assembleRows(Eigen::Index rows, Eigen::Index columns, Row&& row)
         std::vector<double> sum(static_cast<std::size_t>(columns), 0.0);
         std::vector<char> touched(static_cast<std::size_t>(columns), 0);
         std::vector<int> list;
-        auto& column = blockColumn[b];
-        auto& value = blockValue[b];
+        // Local vectors, moved into place at the end: the headers in blockColumn and
+        // blockValue share cache lines, and push_back on them from two threads at once is
+        // false sharing (it was in the neighbour list: 50 % more processor time).
+        std::vector<int> column;
+        std::vector<double> value;
         const Eigen::Index begin = std::min(rows, static_cast<Eigen::Index>(b) * perBlock);
         const Eigen::Index end = std::min(rows, begin + perBlock);
         column.reserve(static_cast<std::size_t>(end - begin) * 32);
@@ -144,6 +147,8 @@ SparseMatrix assembleRows(Eigen::Index rows, Eigen::Index columns, Row&& row)
             }
             outer[i + 1] = static_cast<int>(list.size());
         }
+        blockColumn[b] = std::move(column);
+        blockValue[b] = std::move(value);
     });
     outer[0] = 0;
     for (Eigen::Index i = 0; i < rows; ++i)
