@@ -5,6 +5,8 @@
 #include "core/wallClock.hpp"
 #include "simulation/Simulation.hpp"
 
+#include <cstdlib>
+
 
 namespace mps
 {
@@ -52,7 +54,11 @@ std::string Simulation::header() const
     text += format("Faults      stop at speed > %g m/s, PPE residual > %g, n*/n0 > %g\n",
                    faultLimits_.maxSpeed, faultLimits_.maxPressureResidual,
                    faultLimits_.maxNumberDensityRatio);
-    text += format("Threads     %d\n", threadCount());
+    // How waiting threads wait changes the speed on 2 threads by up to 8x: say what is in force.
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    const char* spin = std::getenv("GOMP_SPINCOUNT");
+    text += format("Threads     %d (OMP_WAIT_POLICY %s, GOMP_SPINCOUNT %s)\n", threadCount(),
+                   policy ? policy : "unset", spin ? spin : "unset");
     return text;
 }
 
