@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+//- The hierarchy of SmoothedAggregation (smoothedAggregation.hpp, setup steps 1-4): per level the
+//  inverse diagonal, the eigenvalue estimate the smoother needs, the aggregates, the smoothed
+//  prolongator and the Galerkin coarse matrix; the V-cycle is in smoothedAggregationCycle.cpp.
 #include "pressure/smoothedAggregation.hpp"
 
 #include "core/Parallel.hpp"
+#include "pressure/pairedRowTimes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,25 +15,6 @@ namespace mps
 {
 namespace
 {
-inline double rowTimes(const SparseMatrix& M, Eigen::Index k, const double* v)
-{
-    const int* column = M.innerIndexPtr();
-    const double* value = M.valuePtr();
-    double s0 = 0, s1 = 0;
-    int e = M.outerIndexPtr()[k];
-    const int end = M.outerIndexPtr()[k + 1];
-    for (; e + 1 < end; e += 2)
-    {
-        s0 += value[e] * v[column[e]];
-        s1 += value[e + 1] * v[column[e + 1]];
-    }
-    if (e < end)
-    {
-        s0 += value[e] * v[column[e]];
-    }
-    return s0 + s1;
-}
-
 Eigen::VectorXd inverseDiagonalOf(const SparseMatrix& A)
 {
     Eigen::VectorXd inverse(A.rows());
@@ -69,7 +54,7 @@ double largestEigenvalue(const SparseMatrix& A, const Eigen::VectorXd& inverseDi
         parallelFor(n, [&](std::size_t k)
         {
             const auto i = static_cast<Eigen::Index>(k);
-            w[i] = inverseDiagonal[i] * rowTimes(A, i, v.data()) - betaOld * vOld[i];
+            w[i] = inverseDiagonal[i] * pairedRowTimes(A, i, v.data()) - betaOld * vOld[i];
         });
         alpha[j] = dotD(w, v);
         w -= alpha[j] * v;
@@ -399,91 +384,5 @@ double SmoothedAggregation::operatorComplexity() const
         total += static_cast<double>(level.A->nonZeros());
     }
     return total / static_cast<double>(levels_[0].A->nonZeros());
-}
-
-//- Chebyshev smoothing of A x = b in D^-1 A over [hi / eigenRatio, hi], hi = 1.1 rho (Saad 2003,
-//  Algorithm 12.1, with the Jacobi scaling): x from zero (zeroGuess) or from the x given.
-void SmoothedAggregation::smooth(Level& level, bool zeroGuess)
-{
-    const std::size_t n = static_cast<std::size_t>(level.A->rows());
-    const double hi = 1.1 * level.rho, lo = hi / options_.eigenRatio;
-    const double theta = 0.5 * (hi + lo), delta = 0.5 * (hi - lo), sigma = theta / delta;
-    double rhoOld = 1 / sigma;
-    Eigen::VectorXd &x = level.x, &d = level.d;
-    const Eigen::VectorXd &b = level.b, &D = level.inverseDiagonal;
-    parallelFor(n, [&](std::size_t k)
-    {
-        const auto i = static_cast<Eigen::Index>(k);
-        const double r = zeroGuess ? b[i] : b[i] - rowTimes(*level.A, i, x.data());
-        d[i] = D[i] * r / theta;
-    });
-    if (zeroGuess)
-    {
-        x = d;
-    }
-    else
-    {
-        x += d;
-    }
-    for (int degree = 1; degree < options_.smootherDegree; ++degree)
-    {
-        const double rhoNew = 1 / (2 * sigma - rhoOld);
-        // r = b - A x needs the whole of x: computed before x changes, into level.r.
-        parallelFor(n, [&](std::size_t k)
-        {
-            const auto i = static_cast<Eigen::Index>(k);
-            level.r[i] = D[i] * (b[i] - rowTimes(*level.A, i, x.data()));
-        });
-        parallelFor(n, [&](std::size_t k)
-        {
-            const auto i = static_cast<Eigen::Index>(k);
-            d[i] = rhoNew * rhoOld * d[i] + 2 * rhoNew / delta * level.r[i];
-            x[i] += d[i];
-        });
-        rhoOld = rhoNew;
-    }
-}
-
-void SmoothedAggregation::cycle(std::size_t l)
-{
-    Level& level = levels_[l];
-    if (l + 1 == levels_.size())
-    {
-        if (directCoarse_)
-        {
-            level.x = coarseFactor_.solve(level.b);
-        }
-        else
-        {
-            smooth(level, true);
-        }
-        return;
-    }
-    Level& coarse = levels_[l + 1];
-    smooth(level, true);
-    parallelFor(static_cast<std::size_t>(level.A->rows()), [&](std::size_t k)
-    {
-        const auto i = static_cast<Eigen::Index>(k);
-        level.r[i] = level.b[i] - rowTimes(*level.A, i, level.x.data());
-    });
-    parallelFor(static_cast<std::size_t>(coarse.A->rows()), [&](std::size_t k)
-    {
-        const auto I = static_cast<Eigen::Index>(k);
-        coarse.b[I] = rowTimes(level.R, I, level.r.data());
-    });
-    cycle(l + 1);
-    parallelFor(static_cast<std::size_t>(level.A->rows()), [&](std::size_t k)
-    {
-        const auto i = static_cast<Eigen::Index>(k);
-        level.x[i] += rowTimes(level.P, i, coarse.x.data());
-    });
-    smooth(level, false);
-}
-
-void SmoothedAggregation::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z)
-{
-    levels_[0].b = r;
-    cycle(0);
-    z = levels_[0].x;
 }
 } // namespace mps
