@@ -3,9 +3,9 @@
 
 #include "core/Parallel.hpp"
 #include "pressure/sparseRowTimes.hpp"
+#include "pressure/stoppingTest.hpp"
 
 #include <cmath>
-#include <limits>
 
 namespace mps
 {
@@ -55,14 +55,12 @@ SolverReport conjugateGradient(const SparseMatrix& A, const Eigen::VectorXd& b,
         const double d = jacobi ? A.coeff(k, k) : 1.0;
         w.inverseDiagonal[k] = d != 0 ? 1 / d : 1.0;
     });
-    const double bNorm2 = parallelSum(m, [&](std::size_t k) { return b[k] * b[k]; });
-    if (bNorm2 == 0)
+    const StoppingTest stop = stoppingTest(b, tolerance);
+    if (stop.bNorm2 == 0)
     {
         x.setZero();
         return {};
     }
-    const double threshold =
-        std::max(tolerance * tolerance * bNorm2, std::numeric_limits<double>::min());
 
     const TwoSums initial = initialResidual(A, b, x, w);
     double rr = initial.first;
@@ -75,7 +73,7 @@ SolverReport conjugateGradient(const SparseMatrix& A, const Eigen::VectorXd& b,
         double rrHere = initial.first;
         double rz = initial.second;
         int done = 0;
-        while (rrHere >= threshold && done < maxIter)
+        while (rrHere >= stop.threshold && done < maxIter)
         {
             const double pq = team.sum(m, rowsPerBlock, [&](std::size_t k)
             {
@@ -92,7 +90,7 @@ SolverReport conjugateGradient(const SparseMatrix& A, const Eigen::VectorXd& b,
             });
             ++done;
             rrHere = sums.first;
-            if (rrHere < threshold)
+            if (rrHere < stop.threshold)
             {
                 break;
             }
@@ -107,6 +105,6 @@ SolverReport conjugateGradient(const SparseMatrix& A, const Eigen::VectorXd& b,
             iteration = done;
         }
     });
-    return {iteration, std::sqrt(rr / bNorm2), rr < threshold};
+    return {iteration, std::sqrt(rr / stop.bNorm2), rr < stop.threshold};
 }
 } // namespace mps

@@ -3,9 +3,9 @@
 
 #include "core/Parallel.hpp"
 #include "pressure/sparseRowTimes.hpp"
+#include "pressure/stoppingTest.hpp"
 
 #include <cmath>
-#include <limits>
 
 namespace mps
 {
@@ -26,23 +26,21 @@ SolverReport preconditionedConjugateGradient(const SparseMatrix& A, const Eigen:
     w.z.resize(b.size());
     w.p.resize(b.size());
     w.q.resize(b.size());
-    const double bNorm2 = parallelSum(m, [&](std::size_t k) { return b[k] * b[k]; });
-    if (bNorm2 == 0)
+    const StoppingTest stop = stoppingTest(b, tolerance);
+    if (stop.bNorm2 == 0)
     {
         x.setZero();
         return {};
     }
-    const double threshold =
-        std::max(tolerance * tolerance * bNorm2, std::numeric_limits<double>::min());
     double rr = parallelReduce(m, rowsPerBlock, 0.0, [&](std::size_t k)
     {
         w.r[k] = b[k] - sparseRowTimes(A, k, x.data());
         return w.r[k] * w.r[k];
     }, plus);
     int iteration = 0;
-    if (rr < threshold)
+    if (rr < stop.threshold)
     {
-        return {0, std::sqrt(rr / bNorm2), true};
+        return {0, std::sqrt(rr / stop.bNorm2), true};
     }
     precondition(w.r, w.z);
     double rz = parallelReduce(m, rowsPerBlock, 0.0, [&](std::size_t k)
@@ -65,7 +63,7 @@ SolverReport preconditionedConjugateGradient(const SparseMatrix& A, const Eigen:
             return w.r[k] * w.r[k];
         }, plus);
         ++iteration;
-        if (rr < threshold)
+        if (rr < stop.threshold)
         {
             break;
         }
@@ -76,6 +74,6 @@ SolverReport preconditionedConjugateGradient(const SparseMatrix& A, const Eigen:
         rz = rzNew;
         parallelFor(m, [&](std::size_t k) { w.p[k] = w.z[k] + beta * w.p[k]; });
     }
-    return {iteration, std::sqrt(rr / bNorm2), rr < threshold};
+    return {iteration, std::sqrt(rr / stop.bNorm2), rr < stop.threshold};
 }
 } // namespace mps
