@@ -255,8 +255,11 @@ def make(case_name: str, case: Path, fine: bool = False, scheme: str = "tutorial
         (case / "constant" / "g").write_text(f"g: {fmt(spec['g'])}   # m/s^2\n")
         end = end_time or spec["endTime"]
         write = spec["writeInterval"]
-        if fine and case_name != "stillTank":
-            damBreakRun.set_key(system / "controlDict", "deltaT", 5e-4)
+        # The largest step these cases were measured with (the damBreak tutorial, whose
+        # controlDict they start from, caps its step at 2e-4 s for its surge front since
+        # 2026-12-15): 1e-3 s, 5e-4 s at the finer spacing.
+        damBreakRun.set_key(system / "controlDict", "deltaT",
+                            5e-4 if fine and case_name != "stillTank" else 1e-3)
     damBreakRun.set_key(system / "controlDict", "endTime", end)
     damBreakRun.set_key(system / "controlDict", "writeInterval", min(write, end))
     (system / "sampleDict").write_text(sample_dict(spec))

@@ -31,6 +31,9 @@ fluid:
     max: [0.1, 0.1, 0.15]
 )");
     std::filesystem::remove(tank.root() / "system/sampleDict");
+    // The still tank's figures (StillTankValidation) were measured with steps of 1e-3 s; the
+    // damBreak tutorial's 2e-4 s cap is for its surge front.
+    tank.set("system/controlDict", "deltaT", "1.0e-3");
     tank.set("system/controlDict", "endTime", endTime);
     tank.set("system/controlDict", "writeInterval", endTime);
 }
