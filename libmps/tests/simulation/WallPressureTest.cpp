@@ -46,6 +46,9 @@ fluid:
     tank.write("system/mpsSchemes",
                tank.read("system/mpsSchemes") + "wallPressure: " + wallPressure + "\n");
     tank.set("system/mpsSchemes", "gradient", gradient);
+    // Steps of 1e-3 s, as measured (the damBreak tutorial caps its step at 2e-4 s for its
+    // surge front; 100 of those settle the tank a fifth as long).
+    tank.set("system/controlDict", "deltaT", "1.0e-3");
     tank.generate();
     const mps::Particles p = tank.run(steps);
     RowPressures mean;
