@@ -47,7 +47,11 @@ fluid:
                tank.read("system/mpsSchemes") + "wallPressure: " + wallPressure + "\n");
     tank.set("system/mpsSchemes", "gradient", gradient);
     // Steps of 1e-3 s, as measured (the damBreak tutorial caps its step at 2e-4 s for its
-    // surge front; 100 of those settle the tank a fifth as long).
+    // surge front). The first step's pressure depends on dt through the mixed source: its
+    // density term, gamma rho / dt^2 (n* - n0) / n0, sees the rows under the free surface
+    // about 1 % short of n0 from the start, a suction that grows as 1 / dt^2 while the
+    // divergence term does not depend on dt. Floor after one step (2D, measured 2026-12-15):
+    // 1485 Pa at dt 1e-3 s, 1451 at 5e-4, 1216 at 2e-4, 376 at 1e-4, 0 at 5e-5 (clipped).
     tank.set("system/controlDict", "deltaT", "1.0e-3");
     tank.generate();
     const mps::Particles p = tank.run(steps);
