@@ -234,7 +234,11 @@ def apply_schemes(path: Path, scheme: str) -> None:
 
 
 def make(case_name: str, case: Path, fine: bool = False, scheme: str = "tutorial",
-         end_time: float | None = None, spacing: float | None = None) -> Path:
+         end_time: float | None = None, spacing: float | None = None,
+         write_interval: float | None = None) -> Path:
+    """spacing: any l0 instead of the default or --fine one; write_interval: particles.vtu
+    every so many s instead of the case's (stabilityMatrix's lost-particle split wants them
+    often)."""
     tutorial, coarse, finer, builder = CASES[case_name]
     l0 = spacing or (finer if fine else coarse)
     case = Path(case)
@@ -261,7 +265,7 @@ def make(case_name: str, case: Path, fine: bool = False, scheme: str = "tutorial
         damBreakRun.set_key(system / "controlDict", "deltaT",
                             5e-4 if fine and case_name != "stillTank" else 1e-3)
     damBreakRun.set_key(system / "controlDict", "endTime", end)
-    damBreakRun.set_key(system / "controlDict", "writeInterval", min(write, end))
+    damBreakRun.set_key(system / "controlDict", "writeInterval", min(write_interval or write, end))
     (system / "sampleDict").write_text(sample_dict(spec))
     apply_schemes(system / "mpsSchemes", scheme)
     (case / "case.txt").write_text(f"case {case_name}\nspacing {l0:.10g}\nscheme {scheme}\n"
@@ -278,6 +282,7 @@ def main(argv=None) -> int:
     parser.add_argument("--spacing", type=float, help="any other spacing, m")
     parser.add_argument("--schemes", default="tutorial", choices=list(SCHEMES))
     parser.add_argument("--end-time", type=float)
+    parser.add_argument("--write-interval", type=float, help="s between particles.vtu writes")
     parser.add_argument("--list", action="store_true", help="list cases and scheme sets")
     args = parser.parse_args(argv)
     if args.list or not args.name:
@@ -288,7 +293,7 @@ def main(argv=None) -> int:
             print(f"  schemes {name:13s} {what}")
         return 0
     case = make(args.name, args.case or Path(args.name), args.fine, args.schemes, args.end_time,
-                args.spacing)
+                args.spacing, args.write_interval)
     print(case)
     return 0
 

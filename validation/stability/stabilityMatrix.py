@@ -7,7 +7,18 @@ mpsParticleGen and mpsFoam on one thread (OMP_NUM_THREADS=1) in <work>/<case>-<s
 then measured from its log, its probe CSVs and its particles.vtu files:
 
     ran        the run reached endTime (else: the time it stopped at, mpsFoam's physics fault)
-    lost       fluid particles removed for leaving the walls' box (mpsFoam's `removed`)
+    lost       fluid particles removed for leaving the walls' box (mpsFoam's `removed`); the
+               box is the wall and dummy particles' bounding box, open against gravity
+    lost over top
+               of the lost particles, those that left over the top of a wall rather than through
+               one (lost_split()): a fluid id present in one particles.vtu and absent from the
+               next was removed in between; from its last written position x and velocity v,
+               under gravity alone, it went over the top if x is above the walls' top (the
+               highest wall particle along -g), or if the path x + v s + g s^2 / 2 within the
+               write interval rises above that top and leaves the box in a side direction
+               while above it. Every other lost particle counts as through a wall (or the
+               floor). Only as good as the write interval: measured only for runs written
+               at most every 0.01 s (--write-interval), "-" otherwise
     inWall     most fluid particles inside a wall at any sample (probe wallPenetration: nearer
                a dummy than a wall particle)
     dn max     max over time of max |n - n0| / n0 over interior fluid (probe numberDensityError:
@@ -132,6 +143,55 @@ def drift(case: Path, l0: float) -> tuple[float, float]:
     return float(moved.max()), float(np.median(moved))
 
 
+def lost_split(case: Path, folders: list[Path]) -> list[dict]:
+    """Each fluid particle that disappears between two consecutive particles.vtu writes: its
+    id, the time and state of its last write, the walls' top and box, and whether it went over
+    the top (module docstring, "lost over top")."""
+    first = vtu.read(folders[0] / "particles.vtu")
+    dimension = int(first["dimension"][0]) if "dimension" in first else 3
+    g = np.zeros(3)
+    g_text = (case / "constant" / "g").read_text()
+    g[:] = [float(v) for v in re.search(r"\[([^\]]*)\]", g_text).group(1).split(",")][:3]
+    up = int(np.argmax(np.abs(g)))
+    sign = -np.sign(g[up])  # +1: up is +axis
+    solid = first["type"] != 0
+    low, high = first["position"][solid].min(0), first["position"][solid].max(0)
+    top = high[up] if sign > 0 else low[up]
+    lost = []
+    previous = first
+    previous_time = float(folders[0].name)
+    for folder in folders[1:]:
+        current = vtu.read(folder / "particles.vtu")
+        now = float(folder.name)
+        fluid = previous["type"] == 0
+        gone = np.setdiff1d(previous["id"][fluid], current["id"][current["type"] == 0])
+        index = {i: k for k, i in enumerate(previous["id"])}
+        for i in gone:
+            k = index[i]
+            x, v = previous["position"][k].astype(float), previous["velocity"][k].astype(float)
+            height = sign * (x[up] - top)  # above the top > 0
+            over = height > 0
+            exit_height = None
+            if not over:  # the gravity-only path over the write gap, 200 points
+                s = np.linspace(0, now - previous_time, 201)[:, None]
+                path = x + v * s + 0.5 * g * s * s
+                side = [d for d in range(dimension) if d != up]
+                outside = np.zeros(len(s), bool)
+                for d in side:
+                    outside |= (path[:, d] < low[d]) | (path[:, d] > high[d])
+                outside |= sign * (path[:, up] - (low[up] if sign > 0 else high[up])) < 0
+                if outside.any():
+                    j = int(np.argmax(outside))
+                    exit_height = float(sign * (path[j, up] - top))
+                    over = exit_height > 0
+            lost.append({"id": int(i), "last_time": previous_time, "gone_by": now,
+                         "position": [float(c) for c in x], "velocity": [float(c) for c in v],
+                         "below_top": float(-height), "exit_above_top": exit_height,
+                         "over_top": bool(over)})
+        previous, previous_time = current, now
+    return lost
+
+
 def measure(case: Path, status: int, wall: float) -> dict:
     text = (case / "case.txt").read_text()
     info = dict(line.split(" ", 1) for line in text.splitlines())
@@ -157,6 +217,13 @@ def measure(case: Path, status: int, wall: float) -> dict:
         "wall_time": wall,
         "steps": len(t) - 1,
     }
+    folders = time_folders(case)
+    if len(folders) > 2 and float(folders[1].name) - float(folders[0].name) <= 0.0100001:
+        split = lost_split(case, folders)
+        row["lost_over_top"] = sum(1 for p in split if p["over_top"])
+        row["lost_found"] = len(split)
+        row["lost_detail"] = split
+        row["write_interval"] = float(folders[1].name) - float(folders[0].name)
     if info["case"] == "stillTank" and time_folders(case):
         row["drift_max"], row["drift_median"] = drift(case, l0)
     if info["case"] == "sloshing":
@@ -169,9 +236,17 @@ def measure(case: Path, status: int, wall: float) -> dict:
     return row
 
 
-def run(case_name: str, scheme: str, fine: bool, work: Path, end_time: float | None) -> dict:
-    name = f"{case_name}-{scheme}" + ("-fine" if fine else "")
-    case = makeCase.make(case_name, work / name, fine, scheme, end_time)
+def run_name(case_name: str, scheme: str, fine: bool, spacing: float | None = None,
+             write_interval: float | None = None) -> str:
+    return (f"{case_name}-{scheme}" + ("-fine" if fine and not spacing else "")
+            + (f"-l0{spacing:.4g}" if spacing else "")
+            + (f"-w{write_interval:g}" if write_interval else ""))
+
+
+def run(case_name: str, scheme: str, fine: bool, work: Path, end_time: float | None,
+        spacing: float | None = None, write_interval: float | None = None) -> dict:
+    name = run_name(case_name, scheme, fine, spacing, write_interval)
+    case = makeCase.make(case_name, work / name, fine, scheme, end_time, spacing, write_interval)
     env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="PASSIVE")
     wall, status = 0.0, 0
     for app in ("mpsParticleGen", "mpsFoam"):
@@ -183,7 +258,8 @@ def run(case_name: str, scheme: str, fine: bool, work: Path, end_time: float | N
         if status != 0 and app == "mpsParticleGen":
             raise RuntimeError(f"mpsParticleGen failed in {case}: see its log")
     row = measure(case, status, wall)
-    row.update(name=name, case=case_name, schemes=scheme, fine=fine)
+    row.update(name=name, case=case_name, schemes=scheme,
+               fine=row["spacing"] < makeCase.CASES[case_name][1] * (1 - 1e-9))
     return row
 
 
@@ -196,10 +272,10 @@ def num(value, digits=3, scale=1.0) -> str:
 
 
 def markdown(rows: list[dict]) -> str:
-    lines = ["| case | l0 (m) | schemes | ran to end | lost | in wall | max dn | mean rms dn | "
+    lines = ["| case | l0 (m) | schemes | ran to end | lost | lost over top | in wall | max dn | mean rms dn | "
              "p noise (Pa) | mean p (Pa) | E rise (J) | E rise / KE max | drift max / median (l0) "
              "| period (s) / theory | steps | wall s |",
-             "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---:|---:|"]
+             "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---:|---:|"]
     for r in rows:
         ran = "yes" if r["ran"] else f"**no**, stopped at {r['reached']:.3g} s"
         drift_text = (f"{r['drift_max']:.2f} / {r['drift_median']:.2f}" if "drift_max" in r
@@ -209,6 +285,7 @@ def markdown(rows: list[dict]) -> str:
                        f"{r['decay']:.2f}/s)" if "decay" in r and r["ran"] else "")
         lines.append(
             f"| {r['case']} | {r['spacing']:.4g} | {r['schemes']} | {ran} | {r['lost']} | "
+            f"{r.get('lost_over_top', '-')} | "
             f"{r['in_wall']} | {num(r['dn_max'])} | {num(r['dn_rms'])} | {num(r['p_noise'])} | "
             f"{num(r['p_mean'])} | {num(r['e_rise'])} | "
             f"{num(r['e_rise'] / r['ke_max'] if r['ke_max'] > 0 else math.nan, 2, 100)} % | "
@@ -221,7 +298,10 @@ def plots(rows: list[dict]) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    cases = list(dict.fromkeys(r["case"] + (" fine" if r["fine"] else "") for r in rows))
+    def case_label(r):
+        return r["case"] + (f"\nl0 {r['spacing']:.3g}" if r["fine"] else "")
+
+    cases = list(dict.fromkeys(case_label(r) for r in rows))
     schemes = list(dict.fromkeys(r["schemes"] for r in rows))
     metrics = [("p_noise", "floor pressure noise (Pa)", True),
                ("e_rise", "largest rise of total energy (J or J/m)", True),
@@ -235,7 +315,7 @@ def plots(rows: list[dict]) -> None:
             xs, ys, failed = [], [], []
             for c, case in enumerate(cases):
                 for r in rows:
-                    if (r["schemes"] == scheme and r["case"] + (" fine" if r["fine"] else "") == case
+                    if (r["schemes"] == scheme and case_label(r) == case
                             and math.isfinite(r[key]) and (r[key] > 0 or not log)):
                         xs.append(c + (s - len(schemes) / 2 + 0.5) * width)
                         ys.append(r[key])
@@ -298,8 +378,8 @@ def report(rows: list[dict], work: Path) -> None:
     RESULTS.mkdir(exist_ok=True)
     rows = all_rows(rows)
     order = {name: k for k, name in enumerate(makeCase.CASES)}
-    rows.sort(key=lambda r: (order[r["case"]], r["fine"], list(makeCase.SCHEMES).index(
-        r["schemes"])))
+    rows.sort(key=lambda r: (order[r["case"]], -r["spacing"], list(makeCase.SCHEMES).index(
+        r["schemes"]), r["name"]))
     (RESULTS / "stability.md").write_text(
         "Written by stabilityMatrix.py (columns: its docstring and README.md). One thread per "
         "run on the shared 2-core machine.\n\n" + markdown(rows))
@@ -315,6 +395,12 @@ def main(argv=None) -> int:
                         choices=list(makeCase.SCHEMES))
     parser.add_argument("--fine", action="store_true", help="the finer spacing of each case")
     parser.add_argument("--end-time", type=float, help="override every case's end time")
+    parser.add_argument("--spacing", type=float,
+                        help="any other l0 (m) than the default or --fine one, e.g. damBreak's "
+                             "L/20 = 0.0073 (the paper's); the run is named <case>-<set>-l0<l0>")
+    parser.add_argument("--write-interval", type=float,
+                        help="s between particles.vtu writes (<= 0.01 for the lost-particle "
+                             "split); the run is named ...-w<interval>")
     parser.add_argument("--work", type=Path, default=HERE / "run", help="run folders")
     parser.add_argument("--rerun", action="store_true")
     parser.add_argument("--report", action="store_true", help="only rewrite table and plots")
@@ -338,15 +424,17 @@ def main(argv=None) -> int:
                 fresh = measure(case, r["status"], r["wall_time"])
                 rows[k] = {**fresh, **{key: r[key] for key in
                                        ("name", "case", "schemes", "fine")}}
+                rows[k]["fine"] = r["spacing"] < makeCase.CASES[r["case"]][1] * (1 - 1e-9)
         store.write_text(json.dumps(rows, indent=1))
     if not args.report and not args.remeasure:
         for case in args.cases:
             for scheme in args.schemes:
-                name = f"{case}-{scheme}" + ("-fine" if args.fine else "")
+                name = run_name(case, scheme, args.fine, args.spacing, args.write_interval)
                 if any(r["name"] == name for r in all_rows(rows)) and not args.rerun:
                     continue
                 print(f"running {name}", flush=True)
-                row = run(case, scheme, args.fine, args.work, args.end_time)
+                row = run(case, scheme, args.fine, args.work, args.end_time, args.spacing,
+                          args.write_interval)
                 rows = [r for r in rows if r["name"] != name] + [row]
                 store.write_text(json.dumps(rows, indent=1))
                 print(f"  ran {row['ran']} reached {row['reached']:.4g} s, "
