@@ -13,12 +13,13 @@ then measured from its log, its probe CSVs and its particles.vtu files:
                of the lost particles, those that left over the top of a wall rather than through
                one (lost_split()): a fluid id present in one particles.vtu and absent from the
                next was removed in between; from its last written position x and velocity v,
-               under gravity alone, it went over the top if x is above the walls' top (the
-               highest wall particle along -g), or if the path x + v s + g s^2 / 2 within the
-               write interval rises above that top and leaves the box in a side direction
-               while above it. Every other lost particle counts as through a wall (or the
-               floor). Only as good as the write interval: measured only for runs written
-               at most every 0.01 s (--write-interval), "-" otherwise
+               it went over the top if the gravity-only path x + v s + g s^2 / 2 within the
+               write interval leaves the box while above the walls' top (the highest wall
+               particle along -g), or, when that path does not leave the box (the particle
+               was not in free flight), if x is above the top. Every other lost particle
+               counts as through a wall (or the floor). Only as good as the write interval:
+               measured only for runs written at most every 0.01 s (--write-interval), "-"
+               otherwise; results.json keeps each lost particle's last state (lost_detail)
     inWall     most fluid particles inside a wall at any sample (probe wallPenetration: nearer
                a dummy than a wall particle)
     dn max     max over time of max |n - n0| / n0 over interior fluid (probe numberDensityError:
@@ -170,20 +171,18 @@ def lost_split(case: Path, folders: list[Path]) -> list[dict]:
             k = index[i]
             x, v = previous["position"][k].astype(float), previous["velocity"][k].astype(float)
             height = sign * (x[up] - top)  # above the top > 0
-            over = height > 0
             exit_height = None
-            if not over:  # the gravity-only path over the write gap, 200 points
-                s = np.linspace(0, now - previous_time, 201)[:, None]
-                path = x + v * s + 0.5 * g * s * s
-                side = [d for d in range(dimension) if d != up]
-                outside = np.zeros(len(s), bool)
-                for d in side:
-                    outside |= (path[:, d] < low[d]) | (path[:, d] > high[d])
-                outside |= sign * (path[:, up] - (low[up] if sign > 0 else high[up])) < 0
-                if outside.any():
-                    j = int(np.argmax(outside))
-                    exit_height = float(sign * (path[j, up] - top))
-                    over = exit_height > 0
+            # the gravity-only path over the write gap, 200 points: where it leaves the box
+            s = np.linspace(0, now - previous_time, 201)[:, None]
+            path = x + v * s + 0.5 * g * s * s
+            outside = np.zeros(len(s), bool)
+            for d in (d for d in range(dimension) if d != up):
+                outside |= (path[:, d] < low[d]) | (path[:, d] > high[d])
+            outside |= sign * (path[:, up] - (low[up] if sign > 0 else high[up])) < 0
+            if outside.any():
+                exit_height = float(sign * (path[int(np.argmax(outside)), up] - top))
+            # no exit on that path (not in free flight): by the last written position
+            over = exit_height > 0 if exit_height is not None else height > 0
             lost.append({"id": int(i), "last_time": previous_time, "gone_by": now,
                          "position": [float(c) for c in x], "velocity": [float(c) for c in v],
                          "below_top": float(-height), "exit_above_top": exit_height,
