@@ -67,6 +67,10 @@ import vtu  # noqa: E402
 
 RESULTS = HERE / "results"
 TAU = 0.05  # s, the window of the slow part of the pressure
+#: What the figures say of how they were made.
+MACHINE = ("stabilityMatrix.py --cases ... --schemes ... [--fine | --spacing L] (README.md: the "
+           "calls); each run on one thread of a 2-core machine shared with other builds and runs "
+           "(load 2 to 14): wall times are upper bounds")
 
 
 def binary(name: str) -> str:
@@ -298,7 +302,7 @@ def plots(rows: list[dict]) -> None:
     import matplotlib.pyplot as plt
 
     def case_label(r):
-        return r["case"] + (f"\nl0 {r['spacing']:.3g}" if r["fine"] else "")
+        return f"{r['case']}\nl0 {r['spacing']:.3g} m, {r['end_time']:g} s"
 
     cases = list(dict.fromkeys(case_label(r) for r in rows))
     schemes = list(dict.fromkeys(r["schemes"] for r in rows))
@@ -331,6 +335,7 @@ def plots(rows: list[dict]) -> None:
         axes.grid(True, axis="y", linewidth=0.4, alpha=0.6)
     panels[0].legend(ncol=min(len(schemes), 5), fontsize="small")
     panels[0].set_title("stability matrix (hatched: the run stopped before its end)")
+    figure.text(0.01, 0.002, MACHINE, fontsize="x-small", va="bottom")
     figure.savefig(RESULTS / "stability.png", dpi=72)
     plt.close(figure)
 
@@ -347,7 +352,7 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
         if r["case"] != "sloshing" or not case.exists() or not r["ran"]:
             continue  # the runs that stopped early are in the table
         _, h = csv(case, "waterHeight")
-        axes.plot(h[:, 0], h[:, 1] - h[:, 2], label=f"{r['schemes']}{' fine' if r['fine'] else ''}",
+        axes.plot(h[:, 0], h[:, 1] - h[:, 2], label=f"{r['schemes']}, l0 {r['spacing']:g} m",
                   linewidth=0.9, color=plt.cm.tab10(drawn % 10))
         drawn += 1
     if not drawn:
@@ -358,7 +363,8 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
         axes.axvline(k * T, color="k", linewidth=0.4, linestyle=":")
     axes.set_xlabel("t (s); dotted: multiples of the linear-theory period")
     axes.set_ylabel("waterHeight left - right (m)")
-    axes.set_title("sloshing, l0 = 0.005 m: the runs that reached 5 s")
+    axes.set_title("sloshing (makeCase.py sloshing [--fine]): the runs that reached 5 s")
+    figure.text(0.01, 0.002, MACHINE, fontsize="x-small", va="bottom")
     axes.legend(fontsize="small", ncol=3)
     figure.savefig(RESULTS / "sloshing.png", dpi=80)
     plt.close(figure)
