@@ -335,7 +335,7 @@ def plots(rows: list[dict]) -> None:
         axes.grid(True, axis="y", linewidth=0.4, alpha=0.6)
     panels[0].legend(ncol=min(len(schemes), 5), fontsize="small")
     panels[0].set_title("stability matrix (hatched: the run stopped before its end)")
-    figure.text(0.01, 0.002, MACHINE, fontsize="x-small", va="bottom")
+    figure.supxlabel(MACHINE, fontsize="x-small")
     figure.savefig(RESULTS / "stability.png", dpi=72)
     plt.close(figure)
 
@@ -364,7 +364,7 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
     axes.set_xlabel("t (s); dotted: multiples of the linear-theory period")
     axes.set_ylabel("waterHeight left - right (m)")
     axes.set_title("sloshing (makeCase.py sloshing [--fine]): the runs that reached 5 s")
-    figure.text(0.01, 0.002, MACHINE, fontsize="x-small", va="bottom")
+    figure.supxlabel(MACHINE, fontsize="x-small")
     axes.legend(fontsize="small", ncol=3)
     figure.savefig(RESULTS / "sloshing.png", dpi=80)
     plt.close(figure)
