@@ -10,16 +10,20 @@ then measured from its log, its probe CSVs and its particles.vtu files:
     lost       fluid particles removed for leaving the walls' box (mpsFoam's `removed`); the
                box is the wall and dummy particles' bounding box, open against gravity
     lost over top
-               of the lost particles, those that left over the top of a wall rather than through
-               one (lost_split()): a fluid id present in one particles.vtu and absent from the
-               next was removed in between; from its last written position x and velocity v,
-               it went over the top if the gravity-only path x + v s + g s^2 / 2 within the
-               write interval leaves the box while above the walls' top (the highest wall
-               particle along -g), or, when that path does not leave the box (the particle
-               was not in free flight), if x is above the top. Every other lost particle
-               counts as through a wall (or the floor). Only as good as the write interval:
-               measured only for runs written at most every 0.01 s (--write-interval), "-"
-               otherwise; results.json keeps each lost particle's last state (lost_detail)
+               of the lost particles, those that left over the top of a wall rather than
+               through one (lost_split()): a fluid id present in one particles.vtu and absent
+               from the next was removed in between. Its path is its written positions (the
+               last HISTORY writes) and then the gravity-only path x + v s + g s^2 / 2 from its
+               last written state over the write gap; where that path last crosses, from inside
+               to outside, one of the planes of the first wall layer across gravity (the inner
+               faces of the side walls, at the wall particles' centres), it entered a wall's
+               footprint: over the top if at a height above the walls' top (the highest wall
+               or dummy particle's centre along -g). Every other lost particle counts as
+               through a wall: it entered a wall's footprint at or below the top, was in one
+               all along its written path, or left through the floor without crossing a side
+               wall's plane. Only as good as the write interval: measured only for runs written
+               at most every 0.01 s (--write-interval), "-" otherwise; results.json keeps each
+               lost particle's last state and entry height (lost_detail)
     inWall     most fluid particles inside a wall at any sample (probe wallPenetration: nearer
                a dummy than a wall particle)
     dn max     max over time of max |n - n0| / n0 over interior fluid (probe numberDensityError:
@@ -148,10 +152,14 @@ def drift(case: Path, l0: float) -> tuple[float, float]:
     return float(moved.max()), float(np.median(moved))
 
 
+HISTORY = 20  # writes of a lost particle's path that lost_split() looks back over
+
+
 def lost_split(case: Path, folders: list[Path]) -> list[dict]:
     """Each fluid particle that disappears between two consecutive particles.vtu writes: its
-    id, the time and state of its last write, the walls' top and box, and whether it went over
-    the top (module docstring, "lost over top")."""
+    id, its last written state, where its path entered a wall's footprint and at what height
+    against the walls' top, and whether that was over the top (module docstring, "lost over
+    top")."""
     first = vtu.read(folders[0] / "particles.vtu")
     dimension = int(first["dimension"][0]) if "dimension" in first else 3
     g = np.zeros(3)
@@ -159,39 +167,63 @@ def lost_split(case: Path, folders: list[Path]) -> list[dict]:
     g[:] = [float(v) for v in re.search(r"\[([^\]]*)\]", g_text).group(1).split(",")][:3]
     up = int(np.argmax(np.abs(g)))
     sign = -np.sign(g[up])  # +1: up is +axis
+    side = [d for d in range(dimension) if d != up]
     solid = first["type"] != 0
-    low, high = first["position"][solid].min(0), first["position"][solid].max(0)
-    top = high[up] if sign > 0 else low[up]
+    wall = first["type"] == 1
+    top = (first["position"][solid][:, up].max() if sign > 0
+           else first["position"][solid][:, up].min())
+    inner_low, inner_high = first["position"][wall].min(0), first["position"][wall].max(0)
+
+    def inside(x):  # (n, 3) -> within the first wall layer's planes, across gravity
+        ok = np.ones(len(x), bool)
+        for d in side:
+            ok &= (x[:, d] > inner_low[d]) & (x[:, d] < inner_high[d])
+        return ok
+
+    def fluid_state(snapshot):
+        fluid = snapshot["type"] == 0
+        order = np.argsort(snapshot["id"][fluid])
+        return (snapshot["id"][fluid][order], snapshot["position"][fluid][order].astype(float),
+                snapshot["velocity"][fluid][order].astype(float))
+
+    history = [(float(folders[0].name), *fluid_state(first))]
     lost = []
-    previous = first
-    previous_time = float(folders[0].name)
     for folder in folders[1:]:
-        current = vtu.read(folder / "particles.vtu")
         now = float(folder.name)
-        fluid = previous["type"] == 0
-        gone = np.setdiff1d(previous["id"][fluid], current["id"][current["type"] == 0])
-        index = {i: k for k, i in enumerate(previous["id"])}
-        for i in gone:
-            k = index[i]
-            x, v = previous["position"][k].astype(float), previous["velocity"][k].astype(float)
-            height = sign * (x[up] - top)  # above the top > 0
-            exit_height = None
-            # the gravity-only path over the write gap, 200 points: where it leaves the box
-            s = np.linspace(0, now - previous_time, 201)[:, None]
-            path = x + v * s + 0.5 * g * s * s
-            outside = np.zeros(len(s), bool)
-            for d in (d for d in range(dimension) if d != up):
-                outside |= (path[:, d] < low[d]) | (path[:, d] > high[d])
-            outside |= sign * (path[:, up] - (low[up] if sign > 0 else high[up])) < 0
-            if outside.any():
-                exit_height = float(sign * (path[int(np.argmax(outside)), up] - top))
-            # no exit on that path (not in free flight): by the last written position
-            over = exit_height > 0 if exit_height is not None else height > 0
-            lost.append({"id": int(i), "last_time": previous_time, "gone_by": now,
+        state = fluid_state(vtu.read(folder / "particles.vtu"))
+        last_time, ids, positions, velocities = history[-1]
+        for i in np.setdiff1d(ids, state[0]):
+            k = int(np.searchsorted(ids, i))
+            x, v = positions[k], velocities[k]
+            # its written path (oldest first), then the gravity-only path over the write gap
+            path = []
+            for t, hid, hx, _ in history:
+                j = int(np.searchsorted(hid, i))
+                if j < len(hid) and hid[j] == i:
+                    path.append(hx[j])
+            s = np.linspace(0, now - last_time, 101)[1:, None]
+            path = np.vstack([np.array(path), x + v * s + 0.5 * g * s * s])
+            within = inside(path)
+            entry = None
+            for j in range(len(path) - 1, 0, -1):  # the last step from inside to outside
+                if within[j - 1] and not within[j]:
+                    a, b = path[j - 1], path[j]
+                    fractions = []
+                    for d in side:
+                        for plane in (inner_low[d], inner_high[d]):
+                            if (a[d] - plane) * (b[d] - plane) < 0:
+                                fractions.append((plane - a[d]) / (b[d] - a[d]))
+                    f = min(fractions) if fractions else 1.0
+                    entry = float(sign * (a[up] + f * (b[up] - a[up]) - top))
+                    break
+            if entry is None and not within.any():  # in a wall's footprint all along
+                entry = float(sign * (path[0, up] - top))
+            lost.append({"id": int(i), "last_time": last_time, "gone_by": now,
                          "position": [float(c) for c in x], "velocity": [float(c) for c in v],
-                         "below_top": float(-height), "exit_above_top": exit_height,
-                         "over_top": bool(over)})
-        previous, previous_time = current, now
+                         "last_above_top": float(sign * (x[up] - top)),
+                         "entry_above_top": entry,
+                         "over_top": entry is not None and entry > 0})
+        history = (history + [(now, *state)])[-HISTORY:]
     return lost
 
 
@@ -410,8 +442,9 @@ def main(argv=None) -> int:
     parser.add_argument("--rerun", action="store_true")
     parser.add_argument("--report", action="store_true", help="only rewrite table and plots")
     parser.add_argument("--remeasure", action="store_true",
-                        help="measure every stored run again from its folder (after a change "
-                             "of the metrics); status and wall time are kept")
+                        help="measure every stored run (of --cases and --schemes) again from "
+                             "its folder (after a change of the metrics); status and wall time "
+                             "are kept")
     parser.add_argument("--store", default="results.json",
                         help="the results file in results/ (one per concurrent matrix); the "
                              "table and plots take the rows of every results*.json there")
@@ -425,7 +458,7 @@ def main(argv=None) -> int:
     if args.remeasure:
         for k, r in enumerate(rows):
             case = args.work / r["name"]
-            if case.exists():
+            if case.exists() and r["case"] in args.cases and r["schemes"] in args.schemes:
                 fresh = measure(case, r["status"], r["wall_time"])
                 rows[k] = {**fresh, **{key: r[key] for key in
                                        ("name", "case", "schemes", "fine")}}
