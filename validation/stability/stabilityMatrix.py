@@ -204,16 +204,16 @@ def lost_split(case: Path, folders: list[Path]) -> list[dict]:
             s = np.linspace(0, now - last_time, 101)[1:, None]
             path = np.vstack([np.array(path), x + v * s + 0.5 * g * s * s])
             within = inside(path)
-            entry = None
+            entry, plane_name = None, None
             for j in range(len(path) - 1, 0, -1):  # the last step from inside to outside
                 if within[j - 1] and not within[j]:
                     a, b = path[j - 1], path[j]
                     fractions = []
                     for d in side:
-                        for plane in (inner_low[d], inner_high[d]):
+                        for plane, end in ((inner_low[d], "-"), (inner_high[d], "+")):
                             if (a[d] - plane) * (b[d] - plane) < 0:
-                                fractions.append((plane - a[d]) / (b[d] - a[d]))
-                    f = min(fractions) if fractions else 1.0
+                                fractions.append(((plane - a[d]) / (b[d] - a[d]), "xyz"[d] + end))
+                    f, plane_name = min(fractions) if fractions else (1.0, None)
                     entry = float(sign * (a[up] + f * (b[up] - a[up]) - top))
                     break
             if entry is None and not within.any():  # in a wall's footprint all along
@@ -221,7 +221,7 @@ def lost_split(case: Path, folders: list[Path]) -> list[dict]:
             lost.append({"id": int(i), "last_time": last_time, "gone_by": now,
                          "position": [float(c) for c in x], "velocity": [float(c) for c in v],
                          "last_above_top": float(sign * (x[up] - top)),
-                         "entry_above_top": entry,
+                         "entry_above_top": entry, "entry_wall": plane_name,
                          "over_top": entry is not None and entry > 0})
         history = (history + [(now, *state)])[-HISTORY:]
     return lost
