@@ -73,7 +73,7 @@ RESULTS = HERE / "results"
 TAU = 0.05  # s, the window of the slow part of the pressure
 #: What the figures say of how they were made.
 MACHINE = ("stabilityMatrix.py --cases ... --schemes ... [--fine | --spacing L] (README.md: the "
-           "calls); each run on one thread of a 2-core machine shared with other builds and runs "
+           "calls);\neach run on one thread of a 2-core machine shared with other builds and runs "
            "(load 2 to 14): wall times are upper bounds")
 
 
