@@ -342,7 +342,7 @@ def plots(rows: list[dict]) -> None:
                ("e_rise", "largest rise of total energy (J or J/m)", True),
                ("dn_max", "max |n - n0| / n0, interior fluid", True),
                ("in_wall", "most fluid particles in a wall", False)]
-    figure, panels = plt.subplots(len(metrics), 1, figsize=(12, 3.2 * len(metrics)),
+    figure, panels = plt.subplots(len(metrics), 1, figsize=(16, 3.4 * len(metrics)),
                                   constrained_layout=True)
     width = 0.8 / max(1, len(schemes))
     for axes, (key, label, log) in zip(panels, metrics):
@@ -355,17 +355,20 @@ def plots(rows: list[dict]) -> None:
                         xs.append(c + (s - len(schemes) / 2 + 0.5) * width)
                         ys.append(r[key])
                         failed.append(not r["ran"])
-            bars = axes.bar(xs, ys, width, label=scheme, color=plt.cm.tab20(s % 20))
+            bars = axes.bar(xs, ys, width, label=scheme, color=plt.cm.tab20(list(makeCase.SCHEMES).index(scheme) % 20))
             for bar, bad in zip(bars, failed):
                 if bad:
                     bar.set_hatch("//")
                     bar.set_edgecolor("k")
-        axes.set_xticks(range(len(cases)), cases)
+        axes.set_xticks(range(len(cases)), cases, fontsize="x-small")
         axes.set_ylabel(label, fontsize="small")
         if log and any(bar.get_height() > 0 for bar in axes.patches):
             axes.set_yscale("log")
         axes.grid(True, axis="y", linewidth=0.4, alpha=0.6)
-    panels[0].legend(ncol=min(len(schemes), 5), fontsize="small")
+    from matplotlib.patches import Patch  # one patch per set: a panel may lack some sets' bars
+    panels[0].legend(handles=[Patch(color=plt.cm.tab20(list(makeCase.SCHEMES).index(scheme) % 20),
+                                    label=scheme) for scheme in schemes],
+                     ncol=1, fontsize="small", loc="upper left", bbox_to_anchor=(1.0, 1.0))
     panels[0].set_title("stability matrix (hatched: the run stopped before its end)")
     figure.supxlabel(MACHINE, fontsize="x-small")
     figure.savefig(RESULTS / "stability.png", dpi=72)
