@@ -264,6 +264,8 @@ def make(case_name: str, case: Path, fine: bool = False, scheme: str = "tutorial
         # 2026-12-15): 1e-3 s, 5e-4 s at the finer spacing.
         damBreakRun.set_key(system / "controlDict", "deltaT",
                             5e-4 if fine and case_name != "stillTank" else 1e-3)
+        # ... and the PPE tolerance they were measured with (the tutorial's is 1e-6 since then).
+        damBreakRun.set_key(system / "mpsSolution", "pressure.tolerance", 1e-8)
     damBreakRun.set_key(system / "controlDict", "endTime", end)
     damBreakRun.set_key(system / "controlDict", "writeInterval", min(write_interval or write, end))
     (system / "sampleDict").write_text(sample_dict(spec))

@@ -34,6 +34,8 @@ fluid:
     // The still tank's figures (StillTankValidation) were measured with steps of 1e-3 s; the
     // damBreak tutorial's 2e-4 s cap is for its surge front.
     tank.set("system/controlDict", "deltaT", "1.0e-3");
+    // ... and the PPE tolerance (the tutorial's is 1e-6 since then; the key sits under pressure:).
+    tank.set("system/mpsSolution", "    tolerance", "1.0e-8");
     tank.set("system/controlDict", "endTime", endTime);
     tank.set("system/controlDict", "writeInterval", endTime);
 }
