@@ -110,22 +110,36 @@ std::size_t onAFloor(mps::test::Lattice& lattice, const Vector& slope, double wa
     return first;
 }
 
+//- The pressure gradient at the fluid particle on the floor (onAFloor) of a lattice at re 2.1,
+//  fitted over the fluid alone (correctedFluid) and over fluid and wall (corrected).
+struct FloorGradients
+{
+    Vector fluid, all;
+};
+
+FloorGradients floorGradients(int d, const Vector& slope, double wallOffset)
+{
+    mps::test::Lattice lattice(d, 4, 0.01, 2.1, 2.1, 2.1);
+    const std::size_t i = onAFloor(lattice, slope, wallOffset);
+    const auto gradient = [&](mps::GradientVariant variant)
+    {
+        return mps::pressureGradient(i, lattice.particles, lattice.neighbours[i],
+                                     lattice.parameters, variant);
+    };
+    return {gradient(mps::GradientVariant::correctedFluid),
+            gradient(mps::GradientVariant::corrected)};
+}
+
 TEST_P(CorrectedGradient, fluidFitIsExactNextToAWallWhateverTheWallPressure)
 {
     // correctedFluid takes the gradient from the fluid alone: a wall row 50 Pa off the fluid's
     // linear pressure changes nothing, where the fit over fluid and wall is pulled by it.
     const int d = GetParam();
-    mps::test::Lattice lattice(d, 4, 0.01, 2.1, 2.1, 2.1);
     const Vector slope = d == 3 ? Vector(3.0e3, -2.0e3, -9.8e3) : Vector(3.0e3, -9.8e3, 0.0);
-    const std::size_t i = onAFloor(lattice, slope, 50.0);
-    const auto& nbs = lattice.neighbours[i];
-    const auto gradient = [&](mps::GradientVariant variant)
-    { return mps::pressureGradient(i, lattice.particles, nbs, lattice.parameters, variant); };
-    const Vector fluid = gradient(mps::GradientVariant::correctedFluid);
-    EXPECT_LT((fluid - slope).norm(), 1e-9 * slope.norm()) << fluid.transpose();
+    const FloorGradients g = floorGradients(d, slope, 50.0);
+    EXPECT_LT((g.fluid - slope).norm(), 1e-9 * slope.norm()) << g.fluid.transpose();
     // Measured: the vertical component 24 % too steep (2D and 3D).
-    const Vector all = gradient(mps::GradientVariant::corrected);
-    EXPECT_GT((all - slope).norm(), 0.05 * slope.norm()) << all.transpose();
+    EXPECT_GT((g.all - slope).norm(), 0.05 * slope.norm()) << g.all.transpose();
 }
 
 TEST_P(CorrectedGradient, fluidFitRepulsionVanishesOnALatticeAgainstAWall)
@@ -134,17 +148,11 @@ TEST_P(CorrectedGradient, fluidFitRepulsionVanishesOnALatticeAgainstAWall)
     // dummies, is zero. The fit over fluid and wall is exact too, but its repulsion leaves the
     // dummies out, so (P_i - Pmin) pushes the first row off the floor: the check can tell.
     const int d = GetParam();
-    mps::test::Lattice lattice(d, 4, 0.01, 2.1, 2.1, 2.1);
     const Vector slope = d == 3 ? Vector(0.0, 0.0, -9.8e3) : Vector(0.0, -9.8e3, 0.0);
-    const std::size_t i = onAFloor(lattice, slope, 0.0);
-    const auto& nbs = lattice.neighbours[i];
-    const auto gradient = [&](mps::GradientVariant variant)
-    { return mps::pressureGradient(i, lattice.particles, nbs, lattice.parameters, variant); };
-    const Vector fluid = gradient(mps::GradientVariant::correctedFluid);
-    EXPECT_LT((fluid - slope).norm(), 1e-9 * slope.norm()) << fluid.transpose();
+    const FloorGradients g = floorGradients(d, slope, 0.0);
+    EXPECT_LT((g.fluid - slope).norm(), 1e-9 * slope.norm()) << g.fluid.transpose();
     // Measured: 1.5 % (2D) and 1.0 % (3D) short of rho g: the first row sinks.
-    const Vector all = gradient(mps::GradientVariant::corrected);
-    EXPECT_GT((all - slope).norm(), 0.005 * slope.norm()) << all.transpose();
+    EXPECT_GT((g.all - slope).norm(), 0.005 * slope.norm()) << g.all.transpose();
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, CorrectedGradient, ::testing::Values(2, 3));
