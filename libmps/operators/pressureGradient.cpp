@@ -51,7 +51,7 @@ const char* name(GradientVariant variant)
 
 Vector pressureGradient(std::size_t i, const Particles& particles,
                         std::span<const Neighbour> neighbours, const MpsParameters& parameters,
-                        GradientVariant variant)
+                        GradientVariant variant, bool dummiesCarryPressure)
 {
     if (variant == GradientVariant::corrected)
     {
@@ -65,7 +65,7 @@ Vector pressureGradient(std::size_t i, const Particles& particles,
     const Scalar re = parameters.reGradient;
     const std::vector<Scalar>& p = particles.pressure;
     const auto carriesPressure = [&](std::uint32_t j)
-    { return particles.type[j] != ParticleType::dummy; };
+    { return dummiesCarryPressure || particles.type[j] != ParticleType::dummy; };
 
     // The pressure that pairs are measured from: Pmin_i (eq. 7) or -P_i (eq. 8).
     Scalar reference = -p[i];

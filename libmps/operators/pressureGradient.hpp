@@ -15,8 +15,9 @@
 //    correctedFluid  the corrected form fitted over the fluid neighbours only, the wall
 //              acting through the pressure equation (use with `wallPressure: hydrostatic`;
 //              correctedPressureGradient.hpp).
-//  All use re = re_grad and n0 at re_grad, and sum over fluid and wall particles (dummy
-//  particles carry no pressure).
+//  All use re = re_grad and n0 at re_grad, and sum over fluid and wall particles; the dummy
+//  particles carry no pressure unless `dummyPressure` gives them one (boundary/dummyPressure.hpp),
+//  and then pMin and symmetric sum over them too.
 //
 //  Example (system/mpsSchemes)
 //      gradient: pMin        # pMin | symmetric | corrected | correctedFluid
@@ -41,8 +42,9 @@ const std::vector<std::string>& gradientVariantNames();
 GradientVariant gradientVariant(const std::string& name);
 const char* name(GradientVariant variant);
 
-//- <grad P>_i of one particle.
+//- <grad P>_i of one particle; dummiesCarryPressure: the pair sums of pMin and symmetric take
+//  the dummies' pressure as well.
 Vector pressureGradient(std::size_t i, const Particles& particles,
                         std::span<const Neighbour> neighbours, const MpsParameters& parameters,
-                        GradientVariant variant);
+                        GradientVariant variant, bool dummiesCarryPressure = false);
 } // namespace mps

@@ -29,6 +29,8 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         dict.getWordOrDefault("pressureLaplacian", "standard", pressureLaplacianNames());
     s.wallPressure = mps::wallPressure(
         dict.getWordOrDefault("wallPressure", "zeroFlux", wallPressureNames()));
+    s.dummyPressure = mps::dummyPressure(
+        dict.getWordOrDefault("dummyPressure", "none", dummyPressureNames()));
     const Dictionary surface = dict.subDict("surfaceDetection");
     s.surfaceDetection = surface.getWord("type", surfaceDetectionNames());
     s.beta = surface.get<double>("beta", openInterval(0, 1));
@@ -88,6 +90,8 @@ std::string SchemeSettings::summary() const
     text += format("    pressureLaplacian %s\n", pressureLaplacian.c_str());
     text += format("    wallPressure      %s\n",
                    wallPressureNames()[static_cast<std::size_t>(wallPressure)].c_str());
+    text += format("    dummyPressure     %s\n",
+                   dummyPressureNames()[static_cast<std::size_t>(dummyPressure)].c_str());
     text += format("    surfaceDetection  %s, beta %.3g", surfaceDetection.c_str(), beta);
     text += surfaceDetection == "distribution" ? format(", alpha %.3g\n", alpha)
                                                : std::string("\n");

@@ -12,6 +12,7 @@
 //      sourceTerm: numberDensity  # numberDensity | mixed | higherOrder | errorCompensating
 //      pressureLaplacian: standard  # standard | higherOrder (HL, higherOrderLaplacian.hpp)
 //      wallPressure: zeroFlux   # zeroFlux | hydrostatic (pressure/wallPressure.hpp)
+//      dummyPressure: none      # none | nearestWall (boundary/dummyPressure.hpp)
 //      surfaceDetection:
 //          type: numberDensity  # numberDensity | neighbourCount | distribution
 //          beta: 0.97
@@ -22,6 +23,7 @@
 //          coefficient: 2
 //          maxShift: 0.2
 #include "boundary/collision.hpp"
+#include "boundary/dummyPressure.hpp"
 #include "boundary/surfaceDetection.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "operators/higherOrderLaplacian.hpp"
@@ -45,6 +47,7 @@ struct SchemeSettings
     Scalar mixedGamma = 0.01;    // density-error weight of the mixed source term
     std::string pressureLaplacian = "standard";
     WallPressure wallPressure = WallPressure::zeroFlux;
+    DummyPressure dummyPressure = DummyPressure::none;
     std::string surfaceDetection = "numberDensity";
     Scalar beta = 0.97;
     Scalar alpha = 0.9; // distribution surface detection: |F| / F_flat

@@ -95,6 +95,7 @@ private:
 
     CellList cells_;
     NeighbourList neighbours_;
+    NearestWallPressure nearestWallPressure_; // dummyPressure: nearestWall
     PressurePoissonSystem system_;
     // Work arrays, sized once and reused every step.
     std::vector<char> isFluid_;

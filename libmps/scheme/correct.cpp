@@ -18,7 +18,9 @@ void SemiImplicitStep::correct(Particles& particles, Scalar dt)
             velocityWork_[i] = particles.velocity[i] -
                                dt / parameters_.rho *
                                    pressureGradient(i, particles, neighbours_[i], parameters_,
-                                                    schemes_.gradient);
+                                                    schemes_.gradient,
+                                                    schemes_.dummyPressure ==
+                                                        DummyPressure::nearestWall);
         }
     });
     parallelFor(n, [&](std::size_t i)

@@ -2,6 +2,7 @@
 //- Steps 3 and 4: free surface, then the pressure Poisson equation for the fluid and first-layer
 //  wall particles inside the fluid, warm-started from the pressure of the last step. The wall's
 //  Neumann condition is the `wallPressure` choice (pressure/wallPressure.hpp).
+#include "boundary/dummyPressure.hpp"
 #include "boundary/surfaceDetection.hpp"
 #include "core/Parallel.hpp"
 #include "core/wallClock.hpp"
@@ -68,6 +69,10 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     {
         parallelFor(n, [&](std::size_t i)
                     { particles.pressure[i] = std::max(particles.pressure[i], 0.0); });
+    }
+    if (schemes_.dummyPressure == DummyPressure::nearestWall)
+    {
+        nearestWallPressure_.assign(particles, cells_, parameters_.reGradient);
     }
     times.solve += wallClock() - start;
     return report;

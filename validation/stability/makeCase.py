@@ -53,6 +53,9 @@ SCHEMES: dict[str, tuple[str, dict]] = {
     "current-collision08": ("the tutorials' mpsSchemes with the collision reach 0.8 l0 instead "
                             "of 0.5 (the fine wet bed's close pairs, README)",
                             {"collision.distance": 0.8}),
+    "current-dummyPressure": ("the tutorials' mpsSchemes with the dummies carrying their nearest "
+                              "wall particle's pressure (dummyPressure: nearestWall)",
+                              {"dummyPressure": "nearestWall"}),
     "tutorial": ("the tutorials' schemes before this study: mixed source, clip, collision, "
                  "XMPS, eq. 8, surface by number density",
                  {"surfaceDetection.type": "numberDensity"}),

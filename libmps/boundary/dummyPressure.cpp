@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "boundary/dummyPressure.hpp"
+
+#include "core/Error.hpp"
+#include "core/Parallel.hpp"
+
+#include <algorithm>
+
+namespace mps
+{
+const std::vector<std::string>& dummyPressureNames()
+{
+    static const std::vector<std::string> names{"none", "nearestWall"};
+    return names;
+}
+
+DummyPressure dummyPressure(const std::string& name)
+{
+    const auto& names = dummyPressureNames();
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end())
+    {
+        throw Error("unknown dummyPressure '" + name + "'");
+    }
+    return static_cast<DummyPressure>(it - names.begin());
+}
+
+void NearestWallPressure::findNearestWalls(const Particles& particles, const CellList& cells,
+                                           Scalar reach)
+{
+    const Label largestId =
+        particles.empty() ? 0 : *std::max_element(particles.id.begin(), particles.id.end());
+    nearestWall_.assign(largestId + 1, -1);
+    parallelFor(particles.size(), [&](std::size_t d)
+    {
+        if (particles.type[d] != ParticleType::dummy)
+        {
+            return;
+        }
+        Scalar nearest = reach * reach;
+        Label& wall = nearestWall_[particles.id[d]];
+        cells.forEachCandidate(particles.position[d], [&](std::uint32_t w)
+        {
+            if (particles.type[w] != ParticleType::wall)
+            {
+                return;
+            }
+            const Scalar r2 = (particles.position[w] - particles.position[d]).squaredNorm();
+            if (r2 < nearest || (r2 == nearest && particles.id[w] < wall))
+            {
+                nearest = r2;
+                wall = particles.id[w];
+            }
+        });
+    });
+}
+
+void NearestWallPressure::assign(Particles& particles, const CellList& cells, Scalar reach)
+{
+    if (nearestWall_.empty())
+    {
+        findNearestWalls(particles, cells, reach);
+    }
+    // Fluid leaves (ids are never reused), walls and dummies stay: every id fits.
+    indexOfId_.resize(nearestWall_.size());
+    parallelFor(particles.size(), [&](std::size_t i) { indexOfId_[particles.id[i]] = i; });
+    parallelFor(particles.size(), [&](std::size_t d)
+    {
+        if (particles.type[d] == ParticleType::dummy)
+        {
+            const Label wall = nearestWall_[particles.id[d]];
+            particles.pressure[d] = wall < 0 ? 0.0 : particles.pressure[indexOfId_[wall]];
+        }
+    });
+}
+} // namespace mps
