@@ -69,6 +69,8 @@
 //  turns the rearranged lattice's density error into 25 times more pressure); with gamma
 //  0.002 +3.7 %, 0.0004 +1.6 %, at the cost of the dam break's front (tutorials/damBreak
 //  README, "Time step"). The largest displacement at 1 s is 1.21-1.46 l0 with each of them.
+//  With the tutorials' `dummyPressure: nearestWall` (2026-12-15): floor 1469.7 Pa, largest
+//  displacement 1.17 l0 at this test's 1e-3 s; 1580.8 Pa (+7.5 %) and 1.23 l0 at 2e-4 s.
 #include "StillTankCase.hpp"
 
 
