@@ -71,6 +71,10 @@
 //  README, "Time step"). The largest displacement at 1 s is 1.21-1.46 l0 with each of them.
 //  With the tutorials' `dummyPressure: nearestWall` (2026-12-15): floor 1469.7 Pa, largest
 //  displacement 1.17 l0 at this test's 1e-3 s; 1580.8 Pa (+7.5 %) and 1.23 l0 at 2e-4 s.
+//  The same tank (makeCase.py stillTank, 1 s) with `gradient: pMin` (eq. 7) instead of eq. 8:
+//  largest 0.84 l0, median 0.20 (eq. 8: 1.17, 0.39), floor 1431 Pa at 1 s; the rows near the
+//  floor no longer trade places (eq. 8: rows 1 and 2 swap, 1.0-1.2 l0 each), but the centre
+//  column's top sinks 0.8 l0. Neither meets 0.2 l0.
 #include "StillTankCase.hpp"
 
 
