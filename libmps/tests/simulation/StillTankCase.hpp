@@ -6,6 +6,7 @@
 #include "CaseFixture.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -38,6 +39,25 @@ fluid:
     tank.set("system/mpsSolution", "    tolerance", "1.0e-8");
     tank.set("system/controlDict", "endTime", endTime);
     tank.set("system/controlDict", "writeInterval", endTime);
+}
+
+//- Mean pressure of the floor's wall particles under the water away from the side walls
+//  (0.025 to 0.075 m across), where P = rho g h with h from the floor to the top particle layer.
+inline double floorPressure(const Particles& p)
+{
+    double sum = 0;
+    long count = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const Vector& x = p.position[i];
+        if (p.type[i] == ParticleType::wall && std::abs(x[2]) < 1e-9 && x[0] > 0.025 &&
+            x[0] < 0.075 && x[1] > 0.025 && x[1] < 0.075)
+        {
+            sum += p.pressure[i];
+            ++count;
+        }
+    }
+    return count > 0 ? sum / count : std::nan("");
 }
 
 //- Largest distance, in units of l0, from a fluid particle's place in initial to its place in

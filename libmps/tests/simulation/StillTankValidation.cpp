@@ -88,30 +88,14 @@ TEST(StillTank, hydrostaticPressureAndParticlesAtRest)
     mps::test::CaseFixture tank("damBreak");
     mps::test::makeStillTank(tank, "1.0");
     const mps::Particles initial = tank.generate();
-    // Floor wall particles under the water, away from the side walls: P = rho g h, with h from
-    // the floor to the top particle layer, where the free-surface condition P = 0 is imposed.
-    const auto underWater = [](const mps::Particles& p, std::size_t i)
-    {
-        const mps::Vector& x = p.position[i];
-        return p.type[i] == mps::ParticleType::wall && std::abs(x[2]) < 1e-9 && x[0] > 0.025 &&
-               x[0] < 0.075 && x[1] > 0.025 && x[1] < 0.075;
-    };
     double sum = 0;
     long count = 0;
     const mps::Particles final = tank.runWith([&](const mps::Simulation& simulation)
     {
-        if (simulation.time().time() < 0.5)
+        if (simulation.time().time() >= 0.5)
         {
-            return;
-        }
-        const mps::Particles& p = simulation.particles();
-        for (std::size_t i = 0; i < p.size(); ++i)
-        {
-            if (underWater(p, i))
-            {
-                sum += p.pressure[i];
-                ++count;
-            }
+            sum += mps::test::floorPressure(simulation.particles());
+            ++count;
         }
     });
     ASSERT_GT(count, 0);
