@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "boundary/dummyPressure.hpp"
 
-#include "core/Error.hpp"
+#include "core/optionByName.hpp"
 #include "core/Parallel.hpp"
 
 #include <algorithm>
@@ -16,13 +16,7 @@ const std::vector<std::string>& dummyPressureNames()
 
 DummyPressure dummyPressure(const std::string& name)
 {
-    const auto& names = dummyPressureNames();
-    const auto it = std::find(names.begin(), names.end(), name);
-    if (it == names.end())
-    {
-        throw Error("unknown dummyPressure '" + name + "'");
-    }
-    return static_cast<DummyPressure>(it - names.begin());
+    return optionByName<DummyPressure>(dummyPressureNames(), name);
 }
 
 void NearestWallPressure::findNearestWalls(const Particles& particles, const CellList& cells,

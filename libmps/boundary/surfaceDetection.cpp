@@ -2,8 +2,7 @@
 #include "boundary/surfaceDetection.hpp"
 
 #include "core/Parallel.hpp"
-
-#include <algorithm>
+#include "core/optionByName.hpp"
 
 namespace mps
 {
@@ -16,9 +15,7 @@ const std::vector<std::string>& surfaceDetectionNames()
 
 SurfaceDetection surfaceDetection(const std::string& name)
 {
-    const auto& names = surfaceDetectionNames();
-    const auto found = std::find(names.begin(), names.end(), name);
-    return static_cast<SurfaceDetection>(found == names.end() ? 0 : found - names.begin());
+    return optionByName<SurfaceDetection>(surfaceDetectionNames(), name);
 }
 
 std::size_t detectSurface(const std::vector<Scalar>& n, Scalar beta, Scalar n0,

@@ -2,6 +2,7 @@
 #include "pressure/wallPressure.hpp"
 
 #include "core/Parallel.hpp"
+#include "core/optionByName.hpp"
 
 #include <algorithm>
 
@@ -15,9 +16,7 @@ const std::vector<std::string>& wallPressureNames()
 
 WallPressure wallPressure(const std::string& name)
 {
-    const auto& names = wallPressureNames();
-    const auto found = std::find(names.begin(), names.end(), name);
-    return static_cast<WallPressure>(found == names.end() ? 0 : found - names.begin());
+    return optionByName<WallPressure>(wallPressureNames(), name);
 }
 
 void addHydrostaticWallFlux(const Particles& particles, const NeighbourList& neighbours,
