@@ -3,7 +3,8 @@
 //  particles within `radius` l0 of each point (kernelAverage.hpp: bounded weight, linear
 //  least-squares correction by default). Wall particles carry the pressure of the Poisson
 //  equation, so a point on the wall face (the plane of the first wall layer) reads the wall
-//  pressure, as a flush-mounted sensor does; dummy particles (P = 0) are left out. A point with
+//  pressure, as a flush-mounted sensor does; dummy particles (no pressure of their own: 0, or a copy of
+//  their nearest wall particle's with `dummyPressure: nearestWall`) are left out. A point with
 //  no particle within the radius reads 0. Add `timeFilter` to low-pass the series.
 //
 //  Example (system/sampleDict)
