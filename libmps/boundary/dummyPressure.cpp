@@ -55,9 +55,16 @@ void NearestWallPressure::assign(Particles& particles, const CellList& cells, Sc
     {
         findNearestWalls(particles, cells, reach);
     }
-    // Fluid leaves (ids are never reused), walls and dummies stay: every id fits.
+    // Where each wall particle sits after this step's reordering; walls never leave, and their
+    // ids are below the largest id of the first call.
     indexOfId_.resize(nearestWall_.size());
-    parallelFor(particles.size(), [&](std::size_t i) { indexOfId_[particles.id[i]] = i; });
+    parallelFor(particles.size(), [&](std::size_t i)
+    {
+        if (particles.type[i] == ParticleType::wall)
+        {
+            indexOfId_[particles.id[i]] = i;
+        }
+    });
     parallelFor(particles.size(), [&](std::size_t d)
     {
         if (particles.type[d] == ParticleType::dummy)

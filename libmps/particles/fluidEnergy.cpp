@@ -11,11 +11,13 @@ FluidEnergy fluidEnergy(const Particles& particles, Scalar rho, const Vector& g,
 {
     const Scalar mass = rho * std::pow(l0, particles.dimension);
     const std::size_t n = particles.size();
-    FluidEnergy energy;
-    energy.kinetic = 0.5 * mass * parallelSum(n, [&](std::size_t i)
-    { return particles.isFluid(i) ? particles.velocity[i].squaredNorm() : 0.0; });
-    energy.potential = -mass * parallelSum(n, [&](std::size_t i)
-    { return particles.isFluid(i) ? g.dot(particles.position[i]) : 0.0; });
-    return energy;
+    // One pass for both sums (the budget evaluates this five times a step).
+    const PairSum sums = parallelReduce(n, PairSum{}, [&](std::size_t i)
+    {
+        return particles.isFluid(i)
+                   ? PairSum{particles.velocity[i].squaredNorm(), g.dot(particles.position[i])}
+                   : PairSum{};
+    }, [](const PairSum& a, const PairSum& b) { return a + b; });
+    return FluidEnergy{0.5 * mass * sums.first, -mass * sums.second};
 }
 } // namespace mps

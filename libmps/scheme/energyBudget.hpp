@@ -12,8 +12,8 @@
 //  Gravity's work appears in predict (the fall of r*) and is mostly handed back in correction
 //  (the pressure that holds the water up): only their sum over a step has a meaning of its
 //  own. Fluid removed for leaving the domain is not a stage and not counted.
-//  Off unless `energyBudget: on` in system/controlDict: it costs four passes over the particles
-//  a step.
+//  Off unless `energyBudget: on` in system/controlDict: it costs up to five passes over the
+//  particles a step (the energy before the step and after each stage).
 #include "core/Types.hpp"
 
 namespace mps
