@@ -40,6 +40,17 @@ public:
         });
     }
 
+    //- Calls f(first, last) for each run [first, last) of particle indices, in cell order, that
+    //  together hold the candidates of forEachCandidate.
+    template<class Function>
+    void forEachCandidateRun(const Vector& xi, Function&& f) const
+    {
+        forEachRowOfCells(xi, [&](std::size_t firstCell, std::size_t lastCell)
+        {
+            f(sorted_.data() + cellStart_[firstCell], sorted_.data() + cellStart_[lastCell + 1]);
+        });
+    }
+
     template<class Function>
     void forEachCellAround(const Vector& x, Function&& f) const
     {

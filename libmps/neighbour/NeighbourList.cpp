@@ -28,26 +28,42 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
         // (false sharing: the search took 50 % more processor time on 2 threads than on 1).
         std::vector<Neighbour> buffer;
         buffer.swap(blockPairs_[b]);
-        buffer.clear();
+        std::size_t used = 0; // the buffer keeps its size between builds; begin_ says what is used
         const std::size_t end = std::min(n, (b + 1) * rowsPerBlock);
         for (std::size_t i = b * rowsPerBlock; i < end; ++i)
         {
-            begin_[i + b] = static_cast<std::uint32_t>(buffer.size());
+            begin_[i + b] = static_cast<std::uint32_t>(used);
             if (!hasRow[i])
             {
                 continue;
             }
             const Vector xi = x[i];
-            cells.forEachCandidate(xi, [&](std::uint32_t j)
+            cells.forEachCandidateRun(xi, [&](const std::uint32_t* first, const std::uint32_t* last)
             {
-                const Scalar r2 = (x[j] - xi).squaredNorm();
-                if (r2 < radius2 && j != i)
+                const std::size_t candidates = static_cast<std::size_t>(last - first);
+                if (used + candidates > buffer.size())
                 {
-                    buffer.push_back({j, std::sqrt(r2)});
+                    buffer.resize(2 * (used + candidates));
                 }
+                // Every candidate is written and the end moves on only for a neighbour: no
+                // branch to mispredict on the one in three candidates that is in reach. The
+                // entry holds r^2 until the row is complete.
+                Neighbour* out = buffer.data() + used;
+                for (const std::uint32_t* p = first; p < last; ++p)
+                {
+                    const std::uint32_t j = *p;
+                    const Scalar r2 = (x[j] - xi).squaredNorm();
+                    *out = {j, r2};
+                    out += (r2 < radius2) & (j != i);
+                }
+                used = static_cast<std::size_t>(out - buffer.data());
             });
+            for (std::size_t e = begin_[i + b]; e < used; ++e)
+            {
+                buffer[e].r = std::sqrt(buffer[e].r);
+            }
         }
-        begin_[end + b] = static_cast<std::uint32_t>(buffer.size());
+        begin_[end + b] = static_cast<std::uint32_t>(used);
         buffer.swap(blockPairs_[b]);
     });
 }

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//- The cell-list search finds exactly the pairs closer than the radius that a test of every
+//  pair finds, in cell order and with their distances: on a jittered cloud, on an exact lattice
+//  whose points sit on cell faces and at exactly the radius, in 3D and 2D.
+#include "neighbour/CellList.hpp"
+#include "neighbour/NeighbourList.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+namespace
+{
+using mps::Vector;
+
+std::vector<Vector> lattice(int nx, int ny, int nz, double l0, double jitter, unsigned seed)
+{
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> move(-jitter, jitter);
+    std::vector<Vector> x;
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i)
+            {
+                x.emplace_back(i * l0 + move(random), j * l0 + move(random),
+                               nz > 1 ? k * l0 + move(random) : 0.0);
+            }
+    return x;
+}
+
+//- Every row of the list against the pairs found by testing all j, in the same (index) order
+//  the list uses after reordering by cell: compared as sets of j with their distances.
+void expectSamePairsAsAllPairs(const std::vector<Vector>& x, double radius, int dimension)
+{
+    mps::CellList cells;
+    cells.build(x, radius, dimension);
+    // The list is built on positions in cell order, as the solver does.
+    std::vector<Vector> sorted;
+    for (std::uint32_t i : cells.order())
+    {
+        sorted.push_back(x[i]);
+    }
+    cells.adoptCellOrder();
+    mps::NeighbourList list;
+    list.build(sorted, cells, radius, std::vector<char>(sorted.size(), 1));
+
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+    {
+        std::vector<std::pair<std::uint32_t, double>> expected;
+        for (std::size_t j = 0; j < sorted.size(); ++j)
+        {
+            const double r2 = (sorted[j] - sorted[i]).squaredNorm();
+            if (j != i && r2 < radius * radius)
+            {
+                expected.emplace_back(static_cast<std::uint32_t>(j), std::sqrt(r2));
+            }
+        }
+        std::vector<std::pair<std::uint32_t, double>> found;
+        for (const mps::Neighbour& n : list[i])
+        {
+            found.emplace_back(n.j, n.r);
+        }
+        std::sort(found.begin(), found.end());
+        ASSERT_EQ(found, expected) << "row " << i << " at " << sorted[i].transpose();
+        pairs += found.size();
+    }
+    EXPECT_GT(pairs, 0u);
+}
+
+TEST(NeighbourList, jitteredCloudIn3dMatchesAllPairs)
+{
+    expectSamePairsAsAllPairs(lattice(12, 9, 10, 0.01, 0.004, 1), 0.021, 3);
+}
+
+TEST(NeighbourList, exactLatticeAtTheRadiusMatchesAllPairs)
+{
+    // Radius 2 l0: the cells are exactly l0 wide, so every point lies on a cell face and the
+    // second neighbours along the axes sit at exactly the radius (excluded: r < radius).
+    expectSamePairsAsAllPairs(lattice(9, 8, 7, 0.01, 0.0, 2), 0.02, 3);
+    expectSamePairsAsAllPairs(lattice(9, 8, 7, 0.01, 0.0, 2), 0.021, 3);
+}
+
+TEST(NeighbourList, planeIn2dMatchesAllPairs)
+{
+    expectSamePairsAsAllPairs(lattice(30, 25, 1, 0.01, 0.003, 3), 0.021, 2);
+    expectSamePairsAsAllPairs(lattice(20, 20, 1, 0.01, 0.0, 4), 0.02, 2);
+}
+
+TEST(NeighbourList, eachInteriorLatticeParticleHasTheLatticeCount)
+{
+    // 3D lattice at radius 2.1 l0: 6 + 12 + 8 + 6 = 32 neighbours (distances 1, sqrt 2,
+    // sqrt 3, 2) for a particle two layers inside.
+    const std::vector<Vector> x = lattice(7, 7, 7, 0.01, 0.0, 5);
+    mps::CellList cells;
+    cells.build(x, 0.021, 3);
+    mps::NeighbourList list;
+    list.build(x, cells, 0.021, std::vector<char>(x.size(), 1));
+    const std::size_t centre = (3 * 7 + 3) * 7 + 3;
+    EXPECT_EQ(list[centre].size(), 32u);
+}
+} // namespace
