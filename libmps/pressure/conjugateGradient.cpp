@@ -15,28 +15,20 @@ namespace
 //  ~17,000 rows of the L/20 case, large enough that a block's loop dominates its overhead.
 constexpr std::size_t rowsPerBlock = 1024;
 
-struct TwoSums
-{
-    double first = 0, second = 0;
-};
-
-//- A lambda rather than a function, so that the reduction inlines it (a function passed by
-//  reference was called per element: 12 % of a step at L/20).
-constexpr auto add = [](const TwoSums& a, const TwoSums& b) -> TwoSums
-{ return {a.first + b.first, a.second + b.second}; };
-
 //- Sets r = b - A x and p = D^-1 r; returns (r.r, r.D^-1 r).
-TwoSums initialResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
+PairSum initialResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
                         ConjugateGradientWork& w)
 {
-    return parallelReduce(static_cast<std::size_t>(b.size()), rowsPerBlock, TwoSums{},
+    // The combine is a lambda rather than a function, so that the reduction inlines it (a
+    // function passed by reference was called per element: 12 % of a step at L/20).
+    return parallelReduce(static_cast<std::size_t>(b.size()), rowsPerBlock, PairSum{},
                           [&](std::size_t k)
     {
         const double r = b[k] - sparseRowTimes(A, k, x.data());
         w.r[k] = r;
         w.p[k] = w.inverseDiagonal[k] * r;
-        return TwoSums{r * r, r * w.p[k]};
-    }, add, Schedule::fixed);
+        return PairSum{r * r, r * w.p[k]};
+    }, [](const PairSum& a, const PairSum& c) { return a + c; }, Schedule::fixed);
 }
 } // namespace
 
@@ -62,7 +54,7 @@ SolverReport conjugateGradient(const SparseMatrix& A, const Eigen::VectorXd& b,
         return {};
     }
 
-    const TwoSums initial = initialResidual(A, b, x, w);
+    const PairSum initial = initialResidual(A, b, x, w);
     double rr = initial.first;
     int iteration = 0;
     // The iterations in one parallel region: three barriers an iteration instead of three

@@ -88,7 +88,12 @@ std::size_t groundIsolatedGroups(const Particles& particles, const NeighbourList
             {
                 if (isUnknown[nb.j])
                 {
-                    groups.unite(static_cast<std::uint32_t>(i), nb.j);
+                    // Each pair of unknowns is in both rows (the list is symmetric and both
+                    // have rows): linking it from the row of the larger index is enough.
+                    if (nb.j < i)
+                    {
+                        groups.unite(static_cast<std::uint32_t>(i), nb.j);
+                    }
                 }
                 else
                 {
