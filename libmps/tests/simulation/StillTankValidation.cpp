@@ -75,6 +75,13 @@
 //  largest 0.84 l0, median 0.20 (eq. 8: 1.17, 0.39), floor 1431 Pa at 1 s; the rows near the
 //  floor no longer trade places (eq. 8: rows 1 and 2 swap, 1.0-1.2 l0 each), but the centre
 //  column's top sinks 0.8 l0. Neither meets 0.2 l0.
+//  The wall lattice (2026-12-15, same tank, 1 s, dt 1e-3 s): the first fluid row stands over
+//  floor particles, a place a pair repulsion does not hold; the floor's particles moved half a
+//  spacing in x and y (so the row faces hollows; a trial that moved the written particles, not
+//  a generator option) keep that row (its median displacement 0.74 -> 0.21 l0 with eq. 8), but
+//  the bulk above rearranges all the same (largest 1.17 -> 1.14 l0, median 0.39 -> 0.47);
+//  with eq. 7 the top row sinks into the one below (its median 0.51 l0 at 1 s; largest 0.84 ->
+//  0.65 l0 with the moved floor). The side walls moved the same way leaked at the tank's edges.
 #include "StillTankCase.hpp"
 
 
