@@ -37,7 +37,8 @@ then measured from its log, its probe CSVs and its particles.vtu files:
                in J (J/m in 2D) and as a percentage of the largest kinetic energy of the run
     drift      still tank: max and median |x(t_end) - x(0)| / l0 over the fluid particles
     period     sloshing: period T and decay rate of a damped cosine fitted to waterHeight
-               left - right (period()), against the linear theory (README)
+               left - right (validation/sloshing/sloshingPeriod.py), against the
+               linear theory (README)
     wall s     wall time of mpsFoam as measured here (the machine is shared: ratios only)
 
 Results accumulate in results/results.json (a run already there is not rerun unless --rerun);
@@ -65,9 +66,11 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent / "sloshing"))
 
 import makeCase  # noqa: E402
 from particlePaths import drift, lost_split, time_folders  # noqa: E402
+import sloshingPeriod  # noqa: E402
 
 RESULTS = HERE / "results"
 TAU = 0.05  # s, the window of the slow part of the pressure
@@ -103,38 +106,6 @@ def pressure_noise(t: np.ndarray, p: np.ndarray, tau: float = TAU) -> float:
 
 def largest_rise(e: np.ndarray) -> float:
     return float(np.max(e - np.minimum.accumulate(e))) if len(e) else math.nan
-
-
-def period(t: np.ndarray, signal: np.ndarray, guess: float) -> tuple[float, float, float]:
-    """Period, decay rate and RMS misfit of the damped oscillation
-        s(t) = exp(-delta t) (A cos(2 pi t / T) + B sin(2 pi t / T)) + C
-    fitted to signal by least squares: A, B, C linear, (T, delta) on a grid between 0.5 and 2
-    times the guess, refined once. Zero crossings would count the step-to-step noise of the
-    coarse surface as periods; the fit does not."""
-    grid = np.linspace(t[0], t[-1], 2000)
-    s = np.interp(grid, t, signal)
-
-    def misfit(T, delta):
-        e = np.exp(-delta * (grid - grid[0]))
-        basis = np.stack([e * np.cos(2 * np.pi * grid / T), e * np.sin(2 * np.pi * grid / T),
-                          np.ones_like(grid)], axis=1)
-        coefficients, *_ = np.linalg.lstsq(basis, s, rcond=None)
-        return float(np.sqrt(np.mean((basis @ coefficients - s) ** 2)))
-
-    best = (math.inf, guess, 0.0)
-    for T in np.linspace(0.5 * guess, 2 * guess, 151):
-        for delta in np.linspace(0, 5, 26):
-            best = min(best, (misfit(T, delta), T, delta))
-    _, T0, d0 = best
-    for T in np.linspace(T0 - 0.01 * guess, T0 + 0.01 * guess, 41):
-        for delta in np.linspace(max(0, d0 - 0.2), d0 + 0.2, 21):
-            best = min(best, (misfit(T, delta), T, delta))
-    return best[1], best[2], best[0]
-
-
-def linear_sloshing_period(length: float, depth: float, g: float = makeCase.G) -> float:
-    k = math.pi / length
-    return 2 * math.pi / math.sqrt(g * k * math.tanh(k * depth))
 
 
 def measure(case: Path, status: int, wall: float) -> dict:
@@ -174,8 +145,8 @@ def measure(case: Path, status: int, wall: float) -> dict:
     if info["case"] == "sloshing":
         header, heights = csv(case, "waterHeight")
         slosh = eval(info["sloshing"])  # the dict makeCase wrote
-        theory = linear_sloshing_period(slosh["length"] - l0, slosh["depth"])
-        T, decay, misfit = period(heights[:, 0], heights[:, 1] - heights[:, 2], theory)
+        theory = sloshingPeriod.linear_period(slosh["length"] - l0, slosh["depth"], makeCase.G)
+        T, decay, misfit = sloshingPeriod.fit_damped_cosine(heights[:, 0], heights[:, 1] - heights[:, 2], theory)
         row.update(period=T, decay=decay, fit_rms=misfit, period_theory=theory,
                    periods=int((heights[-1, 0] - heights[0, 0]) / theory))
     return row
