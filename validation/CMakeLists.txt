@@ -21,3 +21,10 @@ set_tests_properties(stability_shortSloshing PROPERTIES
     ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
     LABELS validation
     TIMEOUT 300)
+add_test(NAME stability_shortSloshingTutorial
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/shortSloshing --tutorial
+                 --case ${CMAKE_CURRENT_BINARY_DIR}/shortSloshingTutorial)
+set_tests_properties(stability_shortSloshingTutorial PROPERTIES
+    ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
+    LABELS validation
+    TIMEOUT 300)
