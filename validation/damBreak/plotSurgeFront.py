@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -131,7 +132,11 @@ def plot(front: dbd.Series, height: dbd.Series, front_experiments: list[dbd.Seri
         axes.legend(fontsize="small")
     figure.suptitle(title)
     output.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(output, dpi=150)
+    # Through a temporary file renamed into place: a reader never sees half a PNG, and a
+    # failed write leaves the last plot as it was.
+    partial = output.with_name("." + output.name + ".tmp")
+    figure.savefig(partial, dpi=150, format=output.suffix.lstrip(".") or "png")
+    os.replace(partial, output)
     plt.close(figure)
 
 

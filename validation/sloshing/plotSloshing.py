@@ -118,8 +118,8 @@ def main(argv: list[str] | None = None) -> int:
     axes.set_title(f"First sloshing mode, l0 = {l0:g} m")
     figure.tight_layout()
     output = arguments.output or case / "sloshing.png"
-    partial = output.with_name(output.name + ".tmp.png")
-    figure.savefig(partial, dpi=150)
+    partial = output.with_name("." + output.name + ".tmp")
+    figure.savefig(partial, dpi=150, format=output.suffix.lstrip(".") or "png")
     os.replace(partial, output)  # a reader never sees half a file
     print(f"Wrote {output}")
     return 0
