@@ -31,17 +31,17 @@ public:
     template<class Function>
     void forEachCandidate(const Vector& xi, Function&& f) const
     {
-        forEachRowOfCells(xi, [&](std::size_t firstCell, std::size_t lastCell)
+        forEachCandidateRun(xi, [&](const std::uint32_t* first, const std::uint32_t* last)
         {
-            for (std::size_t s = cellStart_[firstCell]; s < cellStart_[lastCell + 1]; ++s)
+            for (const std::uint32_t* p = first; p < last; ++p)
             {
-                f(sorted_[s]);
+                f(*p);
             }
         });
     }
 
     //- Calls f(first, last) for each run [first, last) of particle indices, in cell order, that
-    //  together hold the candidates of forEachCandidate.
+    //  together hold the candidates of forEachCandidate (one run per row of cells along x).
     template<class Function>
     void forEachCandidateRun(const Vector& xi, Function&& f) const
     {
