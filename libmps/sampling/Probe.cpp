@@ -17,7 +17,8 @@ std::unique_ptr<Probe> makePointPressure(const std::string& name, const Dictiona
 std::unique_ptr<Probe> makeWallForce(const std::string& name, const Dictionary& dict,
                                      const ProbeContext& context);
 std::unique_ptr<Probe> makeNumberDensityError(const std::string& name, const Dictionary& dict);
-std::unique_ptr<Probe> makeWallPenetration(const std::string& name, const Dictionary& dict);
+std::unique_ptr<Probe> makeWallPenetration(const std::string& name, const Dictionary& dict,
+                                           const ProbeContext& context);
 std::unique_ptr<Probe> makeEnergy(const std::string& name, const Dictionary& dict,
                                   const ProbeContext& context);
 
@@ -44,7 +45,7 @@ const std::map<std::string, Factory>& factories()
         {"force", makeWallForce},
         {"energy", makeEnergy},
         {"numberDensityError", plain(makeNumberDensityError)},
-        {"wallPenetration", plain(makeWallPenetration)},
+        {"wallPenetration", makeWallPenetration},
     };
     return table;
 }

@@ -25,7 +25,9 @@ then measured from its log, its probe CSVs and its particles.vtu files:
                at most every 0.01 s (--write-interval), "-" otherwise; results.json keeps each
                lost particle's last state and entry height (lost_detail)
     inWall     most fluid particles inside a wall at any sample (probe wallPenetration: nearer
-               a dummy than a wall particle)
+               a dummy than a wall particle, with a wall or dummy particle above; since
+               2026-12-15 fluid resting on an open wall's end face, with none above, is counted
+               apart as on_wall_top, in results.json only)
     dn max     max over time of max |n - n0| / n0 over interior fluid (probe numberDensityError:
                n recomputed at the sampled positions; interior = the particle's 2 l0 cube and
                its neighbours hold at least 3/4 of their lattice points)
@@ -126,6 +128,9 @@ def measure(case: Path, status: int, wall: float) -> dict:
         "spacing": l0, "end_time": end, "reached": reached,
         "ran": status == 0 and abs(reached - end) < 1e-6 * max(1, end),
         "status": status, "lost": lost, "in_wall": int(pen[:, 1].max()),
+        # onWallTop since 2026-12-15: fluid resting on an open wall's end face, counted in
+        # in_wall before (the rows measured earlier have no on_wall_top)
+        "on_wall_top": int(pen[:, 2].max()) if pen.shape[1] > 2 else None,
         "dn_max": float(dn[:, 1].max()), "dn_rms": float(dn[:, 2].mean()),
         "p_noise": pressure_noise(bottom[:, 0], bottom[:, 1]),
         "p_mean": float(bottom[:, 1].mean()),

@@ -15,10 +15,13 @@ namespace
 {
 constexpr double l0 = 0.01;
 
+//- The probes of a 2D case: g along -y.
 std::unique_ptr<Probe> probe(const std::string& yaml)
 {
     const Dictionary dict = Dictionary::fromString(yaml, "sampleDict");
-    auto result = makeProbe("set", dict);
+    ProbeContext context;
+    context.g = Vector(0, -9.8, 0);
+    auto result = makeProbe("set", dict, context);
     dict.checkUnknownKeys();
     return result;
 }
@@ -81,5 +84,28 @@ TEST(WallPenetration, countsOnlyFluidPastTheFirstWallLayer)
     p.add(l0 * Vector(2.1, -0.7, 0), ParticleType::fluid); // past the middle: nearer a dummy
     p.add(l0 * Vector(-3, -1.5, 0), ParticleType::fluid);  // between the dummy layers
     EXPECT_EQ(wall->sample(p, l0)[0], 2.0);
+    EXPECT_EQ(wall->sample(p, l0)[1], 0.0); // under the floor's wall layer: in it, not on top
+}
+
+TEST(WallPenetration, fluidOnAnOpenWallsTopIsOnItNotInIt)
+{
+    // A vertical wall to y = 5 l0 with an open end: wall layer x = 0, dummies x = -1, -2.
+    Particles p;
+    p.dimension = 2;
+    for (int j = 0; j <= 5; ++j)
+    {
+        p.add(l0 * Vector(0, j, 0), ParticleType::wall);
+        p.add(l0 * Vector(-1, j, 0), ParticleType::dummy);
+        p.add(l0 * Vector(-2, j, 0), ParticleType::dummy);
+    }
+    const auto wall = probe("type: wallPenetration");
+    p.add(l0 * Vector(-1.5, 5.3, 0), ParticleType::fluid); // resting in a hollow of the end face
+    std::vector<double> values = wall->sample(p, l0);
+    EXPECT_EQ(values[0], 0.0);
+    EXPECT_EQ(values[1], 1.0);
+    p.add(l0 * Vector(-0.6, 4.6, 0), ParticleType::fluid); // sunk between the top rows: in it
+    values = wall->sample(p, l0);
+    EXPECT_EQ(values[0], 1.0);
+    EXPECT_EQ(values[1], 1.0);
 }
 } // namespace mps::test
