@@ -33,6 +33,7 @@ import matplotlib.pyplot as plt
 
 import damBreakData as dbd
 import damBreakRun
+import atomicWrite
 
 ARRIVAL_LEVELS = (2.0, 3.0)
 
@@ -137,7 +138,7 @@ def plot(case: Path, L: float, front_limit: float, output: Path) -> list[Path]:
         axes.grid(True, linewidth=0.4, alpha=0.6)
         axes.legend(fontsize="small")
         path = output / name
-        figure.savefig(path, dpi=150)
+        atomicWrite.save_figure(figure, path, dpi=150)
         plt.close(figure)
         written.append(path)
     return written
@@ -175,7 +176,7 @@ def main(argv: list[str] | None = None) -> int:
              f"L = {arguments.L:g} m; errors in units of L (Z and H over L).\n\n"
              + evaluation.markdown())
     print(table)
-    (output / "validation.md").write_text(table)
+    atomicWrite.write_text(output / "validation.md", table)
     for path in plot(case, arguments.L, arguments.front_limit, output):
         print(f"Wrote {path}")
     print(f"Wrote {output / 'validation.md'}")

@@ -20,6 +20,8 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import atomicWrite
+
 ROOT = Path(__file__).resolve().parents[2]
 TUTORIAL = ROOT / "tutorials" / "damBreak"
 
@@ -43,14 +45,14 @@ def set_key(path: Path, dotted: str, value) -> None:
                 if depth == len(parts) - 1:
                     comment = "  # set by damBreakRun.py" if match.group(5) else ""
                     lines[number] = f"{match.group(1)}{key}: {text}{comment}"
-                    path.write_text("\n".join(lines) + "\n")
+                    atomicWrite.write_text(path, "\n".join(lines) + "\n")
                     return
                 start, indent = number + 1, match.group(1) + " "
                 break
         else:
             break
     if len(parts) == 1:
-        path.write_text("\n".join(lines) + f"\n{dotted}: {text}\n")
+        atomicWrite.write_text(path, "\n".join(lines) + f"\n{dotted}: {text}\n")
         return
     raise KeyError(f"{path}: no key '{dotted}' to set")
 
@@ -67,7 +69,7 @@ def remove_key(path: Path, key: str) -> None:
             continue
         inside = False
         kept.append(line)
-    path.write_text("\n".join(kept) + "\n")
+    atomicWrite.write_text(path, "\n".join(kept) + "\n")
 
 
 def prepare(case: Path, edits: dict[str, dict[str, object]], remove: dict[str, list[str]] = {},

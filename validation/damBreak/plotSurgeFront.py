@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import sys
 from pathlib import Path
 
@@ -34,6 +33,7 @@ except ImportError as missing:
         "etc/install-dependencies and use $MPS_PYTHON (set by etc/bashrc)"
     )
 
+import atomicWrite
 import damBreakData as dbd
 
 ARRIVAL_LEVELS = (2.0, 3.0)  # Z/L at which the front arrival time T is reported
@@ -132,11 +132,7 @@ def plot(front: dbd.Series, height: dbd.Series, front_experiments: list[dbd.Seri
         axes.legend(fontsize="small")
     figure.suptitle(title)
     output.parent.mkdir(parents=True, exist_ok=True)
-    # Through a temporary file renamed into place: a reader never sees half a PNG, and a
-    # failed write leaves the last plot as it was.
-    partial = output.with_name("." + output.name + ".tmp")
-    figure.savefig(partial, dpi=150, format=output.suffix.lstrip(".") or "png")
-    os.replace(partial, output)
+    atomicWrite.save_figure(figure, output, dpi=150)
     plt.close(figure)
 
 

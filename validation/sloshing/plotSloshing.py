@@ -16,7 +16,6 @@ Examples:
 from __future__ import annotations
 
 import argparse
-import os
 import re
 import sys
 from pathlib import Path
@@ -34,6 +33,9 @@ except ImportError as missing:
     )
 
 import sloshingPeriod
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "damBreak"))
+import atomicWrite  # noqa: E402
 
 
 def parse_arguments(argv: list[str] | None) -> argparse.Namespace:
@@ -118,9 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     axes.set_title(f"First sloshing mode, l0 = {l0:g} m")
     figure.tight_layout()
     output = arguments.output or case / "sloshing.png"
-    partial = output.with_name("." + output.name + ".tmp")
-    figure.savefig(partial, dpi=150, format=output.suffix.lstrip(".") or "png")
-    os.replace(partial, output)  # a reader never sees half a file
+    atomicWrite.save_figure(figure, output, dpi=150)
     print(f"Wrote {output}")
     return 0
 

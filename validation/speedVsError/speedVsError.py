@@ -35,6 +35,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import compare  # noqa: E402
 import damBreakRun  # noqa: E402
+import atomicWrite  # noqa: E402
 
 L = 0.146
 SPACINGS = {"L10": L / 10, "L15": L / 15, "L20": L / 20}
@@ -147,7 +148,7 @@ def plot(rows: list[dict], path: Path) -> None:
         axes.grid(True, which="both", linewidth=0.4, alpha=0.6)
         axes.legend(fontsize="small")
     figure.suptitle("damBreak: speed against error")
-    figure.savefig(path, dpi=150)
+    atomicWrite.save_figure(figure, path, dpi=150)
     plt.close(figure)
 
 
@@ -178,14 +179,14 @@ def main(argv: list[str] | None = None) -> int:
         except (damBreakRun.RunError, compare.dbd.DataError) as error:
             print(f"speedVsError.py: error: {error}", file=sys.stderr)
             return 1
-        store.write_text(json.dumps(results, indent=1) + "\n")
+        atomicWrite.write_text(store, json.dumps(results, indent=1) + "\n")
     rows = [results[name] for name in ROWS if name in results]
     if not rows:
         print("no results yet")
         return 0
     table = markdown(rows)
     print(table)
-    (arguments.output / "speedVsError.md").write_text(table)
+    atomicWrite.write_text(arguments.output / "speedVsError.md", table)
     plot(rows, arguments.output / "pareto.png")
     print(f"Wrote {arguments.output / 'speedVsError.md'} and {arguments.output / 'pareto.png'}")
     return 0

@@ -31,6 +31,7 @@ import matplotlib.pyplot as plt
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[0] / "damBreak"))
 import damBreakData as dbd  # noqa: E402  (CSV reader and restart-joining probe loader)
+import atomicWrite  # noqa: E402
 
 MEASURED = HERE.parents[0] / "validation-data" / "spheric_test2_kleefsman2005_measured.csv"
 HEIGHTS = {"H1": "H1_x0.496_m", "H2": "H2_x0.992_m", "H3": "H3_x1.488_m", "H4": "H4_x2.638_m"}
@@ -104,7 +105,7 @@ def plot(sim, raw, filtered, exp, output: Path) -> list[Path]:
     for ax in axes[1]:
         ax.set_xlabel("t (s)")
     heights = output / "heights.png"
-    figure.savefig(heights, dpi=130)
+    atomicWrite.save_figure(figure, heights, dpi=130)
     plt.close(figure)
 
     figure, axes = plt.subplots(4, 2, figsize=(10, 10), sharex=True, constrained_layout=True)
@@ -120,7 +121,7 @@ def plot(sim, raw, filtered, exp, output: Path) -> list[Path]:
         ax.grid(True, linewidth=0.4, alpha=0.6)
     axes[0, 0].legend(fontsize="small")
     pressures = output / "pressures.png"
-    figure.savefig(pressures, dpi=130)
+    atomicWrite.save_figure(figure, pressures, dpi=130)
     plt.close(figure)
     return [heights, pressures]
 
@@ -149,7 +150,7 @@ def main(argv: list[str] | None = None) -> int:
         f"First impact on the box face, peaks before t = {arguments.impact_window:g} s:", "",
         *pressure_rows(raw, filtered, exp, arguments.impact_window), ""])
     print(text)
-    (output / "validation.md").write_text(text)
+    atomicWrite.write_text(output / "validation.md", text)
     for path in plot(sim, raw, filtered, exp, output):
         print(f"Wrote {path}")
     print(f"Wrote {output / 'validation.md'}")

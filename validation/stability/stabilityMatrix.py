@@ -73,6 +73,7 @@ sys.path.insert(0, str(HERE.parent / "sloshing"))
 import makeCase  # noqa: E402
 from particlePaths import drift, lost_split, time_folders  # noqa: E402
 import sloshingPeriod  # noqa: E402
+import atomicWrite  # noqa: E402
 
 RESULTS = HERE / "results"
 TAU = 0.05  # s, the window of the slow part of the pressure
@@ -257,7 +258,7 @@ def plots(rows: list[dict]) -> None:
                      ncol=1, fontsize="small", loc="upper left", bbox_to_anchor=(1.0, 1.0))
     panels[0].set_title("stability matrix (hatched: the run stopped before its end)")
     figure.supxlabel(MACHINE, fontsize="x-small")
-    figure.savefig(RESULTS / "stability.png", dpi=72)
+    atomicWrite.save_figure(figure, RESULTS / "stability.png", dpi=72)
     plt.close(figure)
 
 
@@ -287,7 +288,7 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
     axes.set_title("sloshing (makeCase.py sloshing [--fine]): the runs that reached 5 s")
     figure.supxlabel(MACHINE, fontsize="x-small")
     axes.legend(fontsize="small", ncol=3)
-    figure.savefig(RESULTS / "sloshing.png", dpi=80)
+    atomicWrite.save_figure(figure, RESULTS / "sloshing.png", dpi=80)
     plt.close(figure)
 
 
@@ -306,7 +307,8 @@ def report(rows: list[dict], work: Path) -> None:
     order = {name: k for k, name in enumerate(makeCase.CASES)}
     rows.sort(key=lambda r: (order[r["case"]], -r["spacing"], list(makeCase.SCHEMES).index(
         r["schemes"]), r["name"]))
-    (RESULTS / "stability.md").write_text(
+    atomicWrite.write_text(
+        RESULTS / "stability.md",
         "Written by stabilityMatrix.py (columns: its docstring and README.md). One thread per "
         "run on the shared 2-core machine.\n\n" + markdown(rows))
     plots(rows)
@@ -352,7 +354,7 @@ def main(argv=None) -> int:
                 rows[k] = {**fresh, **{key: r[key] for key in
                                        ("name", "case", "schemes", "fine")}}
                 rows[k]["fine"] = r["spacing"] < makeCase.CASES[r["case"]][1] * (1 - 1e-9)
-        store.write_text(json.dumps(rows, indent=1))
+        atomicWrite.write_text(store, json.dumps(rows, indent=1))
     if not args.report and not args.remeasure:
         for case in args.cases:
             for scheme in args.schemes:
@@ -363,7 +365,7 @@ def main(argv=None) -> int:
                 row = run(case, scheme, args.fine, args.work, args.end_time, args.spacing,
                           args.write_interval)
                 rows = [r for r in rows if r["name"] != name] + [row]
-                store.write_text(json.dumps(rows, indent=1))
+                atomicWrite.write_text(store, json.dumps(rows, indent=1))
                 print(f"  ran {row['ran']} reached {row['reached']:.4g} s, "
                       f"wall {row['wall_time']:.0f} s", flush=True)
                 report(rows, args.work)
