@@ -82,6 +82,15 @@
 //  the bulk above rearranges all the same (largest 1.17 -> 1.14 l0, median 0.39 -> 0.47);
 //  with eq. 7 the top row sinks into the one below (its median 0.51 l0 at 1 s; largest 0.84 ->
 //  0.65 l0 with the moved floor). The side walls moved the same way leaked at the tank's edges.
+//  With today's other schemes (2026-12-15: dummies' pressure, XMPS per 1e-4 s, surface by
+//  distribution, shifting) `gradient: correctedFluid` with `wallPressure: hydrostatic` does far
+//  better than in the table above (same tank and step, 1 s): 3D largest 0.011 / 0.095 / 0.531 l0
+//  at 0.1 / 0.5 / 1 s, median 0.064 at 1 s, floor probe 1468 Pa (mean of 0.5-1 s), energy rise
+//  0.13 mJ; 2D (19 x 15) 0.004 / 0.006 / 0.270, median 0.033. The 3D largest is the fluid column
+//  at the tank's vertical edges, rising from 0.65 s (0.53 l0 at 1 s; its pressure at 1 s 40 Pa
+//  under its neighbours'), while the edge's top wall particle, at the surface's height, carries
+//  16-18 Pa where the face walls' carry 0-2 (at 0.5 and 1 s); the same with `dummyPressure:
+//  none`. That edge wall row is the next thing to look at for the 0.2 l0 target.
 #include "StillTankCase.hpp"
 
 
