@@ -7,7 +7,7 @@ namespace mps
 {
 std::size_t collide(Particles& particles, const NeighbourList& neighbours,
                     const CollisionSettings& settings, Scalar l0, Scalar dt,
-                    std::vector<Vector>& velocityWork)
+                    std::vector<Vector>& velocityWork, std::vector<char>& moved)
 {
     const Scalar fluidReach = settings.distance * l0;
     const Scalar wallReach = settings.wallDistance * l0;
@@ -41,9 +41,11 @@ std::size_t collide(Particles& particles, const NeighbourList& neighbours,
         }
         return count;
     });
+    moved.resize(particles.size());
     parallelFor(particles.size(), [&](std::size_t i)
     {
-        if (particles.isFluid(i))
+        moved[i] = particles.isFluid(i) && velocityWork[i] != u[i];
+        if (moved[i])
         {
             particles.position[i] += dt * (velocityWork[i] - u[i]);
             particles.velocity[i] = velocityWork[i];

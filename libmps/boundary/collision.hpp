@@ -39,9 +39,11 @@ struct CollisionSettings
     Scalar restitution = 0.2;
 };
 
-//- Applies the collisions to the fluid particles; velocityWork is scratch (size n). Returns the
-//  number of colliding pairs seen.
+//- Applies the collisions to the fluid particles; velocityWork is scratch (size n). Only the
+//  particles whose velocity a collision changed move: moved[i] says which (size n), so that
+//  the neighbour distances need updating only in their pairs. Returns the number of colliding
+//  pairs seen.
 std::size_t collide(Particles& particles, const NeighbourList& neighbours,
                     const CollisionSettings& settings, Scalar l0, Scalar dt,
-                    std::vector<Vector>& velocityWork);
+                    std::vector<Vector>& velocityWork, std::vector<char>& moved);
 } // namespace mps

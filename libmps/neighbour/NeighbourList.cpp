@@ -68,6 +68,22 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
     });
 }
 
+void NeighbourList::updateDistances(const std::vector<Vector>& x, const std::vector<char>& moved)
+{
+    parallelFor(size(), [&](std::size_t i)
+    {
+        const std::size_t b = i / rowsPerBlock;
+        Neighbour* block = blockPairs_[b].data();
+        for (std::size_t e = begin_[i + b]; e < begin_[i + b + 1]; ++e)
+        {
+            if (moved[i] || moved[block[e].j])
+            {
+                block[e].r = (x[block[e].j] - x[i]).norm();
+            }
+        }
+    });
+}
+
 void NeighbourList::updateDistances(const std::vector<Vector>& x)
 {
     parallelFor(size(), [&](std::size_t i)

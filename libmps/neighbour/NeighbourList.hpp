@@ -32,6 +32,8 @@ public:
 
     //- Recomputes the stored distances after small moves of the particles (the pairs are kept).
     void updateDistances(const std::vector<Vector>& x);
+    //- The same after only the particles with moved[i] != 0 moved: just their pairs.
+    void updateDistances(const std::vector<Vector>& x, const std::vector<char>& moved);
 
     std::span<const Neighbour> operator[](std::size_t i) const
     {

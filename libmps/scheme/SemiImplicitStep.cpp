@@ -50,8 +50,9 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
     findNeighbours(particles, isActive_);
     if (schemes_.collision.enabled)
     {
-        collide(particles, neighbours_, schemes_.collision, parameters_.l0, dt, velocityWork_);
-        neighbours_.updateDistances(particles.position);
+        collide(particles, neighbours_, schemes_.collision, parameters_.l0, dt, velocityWork_,
+                movedByCollision_);
+        neighbours_.updateDistances(particles.position, movedByCollision_);
         pressureCycle += account(particles, &EnergyBudget::collision, energy);
     }
     lap(times.neighbours, start);

@@ -107,6 +107,7 @@ private:
     std::vector<Scalar> source_;
     std::vector<Vector> positionOld_;
     std::vector<Vector> velocityWork_;
+    std::vector<char> movedByCollision_; // which fluid particles a collision moved this step
     Eigen::VectorXd pressureUnknowns_;
     std::optional<EnergyBudget> energyBudget_;
 };

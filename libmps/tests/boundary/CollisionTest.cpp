@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace
@@ -23,6 +25,7 @@ struct Scene
     mps::Particles particles;
     mps::NeighbourList neighbours;
     std::vector<Vector> work;
+    std::vector<char> moved;
 
     std::size_t add(const Vector& x, mps::ParticleType type, const Vector& u = Vector::Zero())
     {
@@ -38,7 +41,7 @@ struct Scene
         cells.build(particles.position, 2.1 * l0, 3);
         neighbours.build(particles.position, cells, 2.1 * l0, hasRow);
         work.resize(particles.size());
-        return mps::collide(particles, neighbours, settings, l0, dt, work);
+        return mps::collide(particles, neighbours, settings, l0, dt, work, moved);
     }
 };
 
@@ -69,6 +72,7 @@ TEST(Collision, fluidPairKeepsMomentumAndReversesTheApproachByTheRestitution)
     EXPECT_NEAR(u[a].y(), 0.5, 1e-14);
     // The particle moves by dt times its velocity change: -0.6 x 2 m/s x 1e-4 s.
     EXPECT_NEAR(scene.particles.position[a].x() - xa.x(), dt * (u[a].x() - 1.0), 1e-15);
+    EXPECT_TRUE(scene.moved[a] && scene.moved[b]);
 }
 
 TEST(Collision, recedingOrDistantPairsAreUntouched)
@@ -81,6 +85,7 @@ TEST(Collision, recedingOrDistantPairsAreUntouched)
     EXPECT_EQ(scene.collide(settings(0.5, 0.5, 0.2)), 0u);
     EXPECT_EQ(scene.particles.velocity[a], Vector(-1, 0, 0));
     EXPECT_EQ(scene.particles.velocity[c], Vector(0, -1, 0));
+    EXPECT_EQ(std::count(scene.moved.begin(), scene.moved.end(), 1), 0); // nothing moved
 }
 
 //- A wall layer z = 0 (5 x 5 wall particles at spacing l0) with a fluid particle falling at

@@ -104,3 +104,33 @@ TEST(NeighbourList, eachInteriorLatticeParticleHasTheLatticeCount)
     EXPECT_EQ(list[centre].size(), 32u);
 }
 } // namespace
+
+namespace
+{
+TEST(NeighbourList, updatingTheMovedParticlesPairsEqualsUpdatingAll)
+{
+    std::vector<Vector> x = lattice(8, 7, 6, 0.01, 0.003, 6);
+    mps::CellList cells;
+    cells.build(x, 0.021, 3);
+    const std::vector<char> rows(x.size(), 1);
+    mps::NeighbourList some, all;
+    some.build(x, cells, 0.021, rows);
+    all.build(x, cells, 0.021, rows);
+    std::vector<char> moved(x.size(), 0);
+    for (std::size_t i = 0; i < x.size(); i += 7)
+    {
+        x[i] += Vector(0.0004, -0.0003, 0.0002);
+        moved[i] = 1;
+    }
+    some.updateDistances(x, moved);
+    all.updateDistances(x);
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        ASSERT_EQ(some[i].size(), all[i].size());
+        for (std::size_t e = 0; e < some[i].size(); ++e)
+        {
+            EXPECT_EQ(some[i][e].r, all[i][e].r) << "row " << i;
+        }
+    }
+}
+} // namespace
