@@ -68,7 +68,9 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
     });
 }
 
-void NeighbourList::updateDistances(const std::vector<Vector>& x, const std::vector<char>& moved)
+//- Recomputes the distance of every pair (i, j) for which update(i, j) holds.
+template<class Predicate>
+void NeighbourList::updateDistancesWhere(const std::vector<Vector>& x, Predicate&& update)
 {
     parallelFor(size(), [&](std::size_t i)
     {
@@ -76,7 +78,7 @@ void NeighbourList::updateDistances(const std::vector<Vector>& x, const std::vec
         Neighbour* block = blockPairs_[b].data();
         for (std::size_t e = begin_[i + b]; e < begin_[i + b + 1]; ++e)
         {
-            if (moved[i] || moved[block[e].j])
+            if (update(i, block[e].j))
             {
                 block[e].r = (x[block[e].j] - x[i]).norm();
             }
@@ -84,16 +86,13 @@ void NeighbourList::updateDistances(const std::vector<Vector>& x, const std::vec
     });
 }
 
+void NeighbourList::updateDistances(const std::vector<Vector>& x, const std::vector<char>& moved)
+{
+    updateDistancesWhere(x, [&](std::size_t i, std::uint32_t j) { return moved[i] || moved[j]; });
+}
+
 void NeighbourList::updateDistances(const std::vector<Vector>& x)
 {
-    parallelFor(size(), [&](std::size_t i)
-    {
-        const std::size_t b = i / rowsPerBlock;
-        Neighbour* block = blockPairs_[b].data();
-        for (std::size_t e = begin_[i + b]; e < begin_[i + b + 1]; ++e)
-        {
-            block[e].r = (x[block[e].j] - x[i]).norm();
-        }
-    });
+    updateDistancesWhere(x, [](std::size_t, std::uint32_t) { return true; });
 }
 } // namespace mps

@@ -48,6 +48,9 @@ public:
     static constexpr std::size_t rowsPerBlock = 512;
 
 private:
+    template<class Predicate>
+    void updateDistancesWhere(const std::vector<Vector>& x, Predicate&& update);
+
     Scalar radius_ = 0;
     std::size_t size_ = 0;
     //- Row i starts at begin_[i + i / rowsPerBlock] of its block's buffer (each block carries

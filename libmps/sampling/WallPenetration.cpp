@@ -48,7 +48,8 @@ public:
             }
             double nearest = std::numeric_limits<double>::infinity();
             bool nearestIsDummy = false;
-            bool boundaryAbove = false;
+            // Without gravity there is no top: every such particle is in a wall.
+            bool boundaryAbove = up_.isZero();
             cells.forEachCandidate(particles.position[i], [&](std::size_t j)
             {
                 if (particles.isFluid(j))
