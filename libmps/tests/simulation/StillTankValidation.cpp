@@ -90,7 +90,12 @@
 //  at the tank's vertical edges, rising from 0.65 s (0.53 l0 at 1 s; its pressure at 1 s 40 Pa
 //  under its neighbours'), while the edge's top wall particle, at the surface's height, carries
 //  16-18 Pa where the face walls' carry 0-2 (at 0.5 and 1 s); the same with `dummyPressure:
-//  none`. That edge wall row is the next thing to look at for the 0.2 l0 target.
+//  none`. That edge wall particle is at 0.98 n0 (the corner's extra dummies), an unknown with
+//  two fluid neighbours; raising beta to 0.985 does not flag it (the distribution criterion
+//  sees walls and dummies above the water as a full neighbourhood). Forcing the whole top wall
+//  row to P = 0 (a trial) held the tank better at first (0.002 / 0.067 l0 at 0.1 / 0.5 s) and
+//  worse at 1 s (0.71 l0, the columns beside the walls lower down moving): the wall rows near
+//  the surface are the next thing to look at for the 0.2 l0 target.
 #include "StillTankCase.hpp"
 
 
