@@ -122,6 +122,9 @@ inline PairSum operator+(const PairSum& a, const PairSum& b)
 {
     return {a.first + b.first, a.second + b.second};
 }
+//- The combine of parallelReduce over PairSum: a lambda, so that the reduction inlines it (a
+//  function passed by reference was called per element: 12 % of a step at L/20, in the PCG).
+inline constexpr auto addPairSums = [](const PairSum& a, const PairSum& b) { return a + b; };
 
 //- One thread's handle on the team of a parallelTeam region (below).
 class TeamMember

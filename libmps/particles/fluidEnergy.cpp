@@ -17,7 +17,7 @@ FluidEnergy fluidEnergy(const Particles& particles, Scalar rho, const Vector& g,
         return particles.isFluid(i)
                    ? PairSum{particles.velocity[i].squaredNorm(), g.dot(particles.position[i])}
                    : PairSum{};
-    }, [](const PairSum& a, const PairSum& b) { return a + b; });
+    }, addPairSums);
     return FluidEnergy{0.5 * mass * sums.first, -mass * sums.second};
 }
 } // namespace mps

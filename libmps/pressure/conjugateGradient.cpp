@@ -19,8 +19,6 @@ constexpr std::size_t rowsPerBlock = 1024;
 PairSum initialResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x,
                         ConjugateGradientWork& w)
 {
-    // The combine is a lambda rather than a function, so that the reduction inlines it (a
-    // function passed by reference was called per element: 12 % of a step at L/20).
     return parallelReduce(static_cast<std::size_t>(b.size()), rowsPerBlock, PairSum{},
                           [&](std::size_t k)
     {
@@ -28,7 +26,7 @@ PairSum initialResidual(const SparseMatrix& A, const Eigen::VectorXd& b, const E
         w.r[k] = r;
         w.p[k] = w.inverseDiagonal[k] * r;
         return PairSum{r * r, r * w.p[k]};
-    }, [](const PairSum& a, const PairSum& c) { return a + c; }, Schedule::fixed);
+    }, addPairSums, Schedule::fixed);
 }
 } // namespace
 

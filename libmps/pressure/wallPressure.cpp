@@ -4,8 +4,6 @@
 #include "core/Parallel.hpp"
 #include "core/optionByName.hpp"
 
-#include <algorithm>
-
 namespace mps
 {
 const std::vector<std::string>& wallPressureNames()
