@@ -136,22 +136,23 @@ def _time_name_value(folder: Path) -> float | None:
 
 
 def load_probe(case: Path, probe_set: str, field: str) -> tuple[np.ndarray, np.ndarray]:
-    """(time, value) of postProcessing/<probe_set>/<start>/<field>.csv, restarts joined:
-    where a later start folder begins, the rows of earlier ones from that time on are dropped."""
+    """(time, value) of the column field of postProcessing/<probe_set>/<start>/<probe_set>.csv,
+    restarts joined: where a later start folder begins, the rows of earlier ones from that time
+    on are dropped."""
     case = Path(case)
     root = case / "postProcessing" / probe_set
     starts = sorted(
         (value, folder)
         for folder in (root.iterdir() if root.is_dir() else [])
-        if (value := _time_name_value(folder)) is not None and (folder / f"{field}.csv").is_file()
+        if (value := _time_name_value(folder)) is not None
+        and (folder / f"{probe_set}.csv").is_file()
     )
     if not starts:
         raise DataError(
-            f"{root}/0/{field}.csv: file not found (no probe output in case {case}: "
+            f"{root}/0/{probe_set}.csv: file not found (no probe output in case {case}: "
             f"has mpsFoam run there, with the '{probe_set}' probe?)"
         )
-    pieces = [read_csv(folder / f"{field}.csv", ["time", field], exact=True)
-              for _, folder in starts]
+    pieces = [read_csv(folder / f"{probe_set}.csv", ["time", field]) for _, folder in starts]
     times, values = [], []
     for k, piece in enumerate(pieces):
         keep = np.ones(piece["time"].shape, dtype=bool)

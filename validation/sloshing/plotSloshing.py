@@ -3,7 +3,7 @@
 """The first sloshing mode of a case against linear theory.
 
 Reads the water-height gauges mpsFoam samples at the two end walls,
-    <case>/postProcessing/waterHeight/0/waterHeight.csv   time,left,right   (s, m)
+    <case>/postProcessing/waterHeight/<start>/waterHeight.csv   time,left,right   (s, m)
 fits a damped cosine to left - right (which cancels the even modes), and prints its period
 against the linear theory of the first mode (sloshingPeriod.py) and its decay rate. Draws the
 gauge difference, the fit and the undamped linear-theory cosine through the first half period
@@ -36,6 +36,7 @@ import sloshingPeriod
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "damBreak"))
 import atomicWrite  # noqa: E402
+import damBreakData as dbd  # noqa: E402  (the probe CSV reader)
 
 
 def parse_arguments(argv: list[str] | None) -> argparse.Namespace:
@@ -71,22 +72,17 @@ def spacing_of(case: Path) -> float:
 
 
 def read_gauges(case: Path) -> tuple[np.ndarray, np.ndarray]:
-    """Time and left - right water height from the waterHeight probe."""
-    path = case / "postProcessing" / "waterHeight" / "0" / "waterHeight.csv"
-    if not path.is_file():
-        sys.exit(f"plotSloshing.py: error: {path} not found: does system/sampleDict have the "
-                 "waterHeight set with gauges `left` and `right`, and did mpsFoam run?")
-    with path.open() as f:
-        header = f.readline().strip().split(",")
-    for column in ("time", "left", "right"):
-        if column not in header:
-            sys.exit(f"plotSloshing.py: error: {path}:1: expected a column '{column}', "
-                     f"found {', '.join(header)}")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    if len(data) < 2:
-        sys.exit(f"plotSloshing.py: error: {path}: fewer than two samples")
-    return data[:, header.index("time")], (data[:, header.index("left")]
-                                           - data[:, header.index("right")])
+    """Time and left - right water height from the waterHeight probe (restarts joined)."""
+    try:
+        t, left = dbd.load_probe(case, "waterHeight", "left")
+        _, right = dbd.load_probe(case, "waterHeight", "right")
+    except dbd.DataError as error:
+        sys.exit(f"plotSloshing.py: error: {error} (system/sampleDict needs the waterHeight set "
+                 "with gauges `left` and `right`)")
+    if len(t) < 2:
+        sys.exit(f"plotSloshing.py: error: {case}/postProcessing/waterHeight: fewer than two "
+                 "samples")
+    return t, left - right
 
 
 def main(argv: list[str] | None = None) -> int:
