@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "operators/correctedPressureGradient.hpp"
 
+#include "core/optionByName.hpp"
 #include "kernel/weight.hpp"
 #include "operators/pressureGradient.hpp"
 
@@ -10,9 +11,21 @@
 
 namespace mps
 {
+const std::vector<std::string>& correctedRepulsionNames()
+{
+    static const std::vector<std::string> names{"pMin", "none"};
+    return names;
+}
+
+CorrectedRepulsion correctedRepulsion(const std::string& name)
+{
+    return optionByName<CorrectedRepulsion>(correctedRepulsionNames(), name);
+}
+
 Vector correctedPressureGradient(std::size_t i, const Particles& particles,
                                  std::span<const Neighbour> neighbours,
-                                 const MpsParameters& parameters, CorrectedFit fit)
+                                 const MpsParameters& parameters, CorrectedFit fit,
+                                 CorrectedRepulsion repulsion)
 {
     const Scalar re = parameters.reGradient;
     const std::vector<Scalar>& p = particles.pressure;
@@ -64,7 +77,11 @@ Vector correctedPressureGradient(std::size_t i, const Particles& particles,
     // Eq. (7) = d/n0 sum (P_j - P_i) w r/r^2 + (P_i - Pmin_i) d/n0 sum w r/r^2: the first part
     // is the (here corrected) gradient, the second a repulsion from crowded sides that keeps
     // pairs apart; it vanishes on a regular lattice and is kept.
-    const Vector repulsion = (p[i] - pMin) * parameters.dimension / n0 * asymmetry;
-    return moment.ldlt().solve(sum) + repulsion;
+    const Vector fitted = moment.ldlt().solve(sum);
+    if (repulsion == CorrectedRepulsion::none)
+    {
+        return fitted;
+    }
+    return fitted + (p[i] - pMin) * parameters.dimension / n0 * asymmetry;
 }
 } // namespace mps

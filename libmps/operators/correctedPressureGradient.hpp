@@ -30,6 +30,22 @@
 //  Without the dummies in the repulsion, the column next to a side wall is pushed into it
 //  (their missing push is (P_i - Pmin) d/n0 w r/r^2 of each dummy).
 //
+//  `correctedRepulsion: none` drops that repulsion: the fit alone. Why: the repulsion is a
+//  central pair push of strength P_i - Pmin_i (about 2 rho g l0 in still water), and a central
+//  push on a compressed cubic lattice is unstable to shear: when a column of particles slides
+//  by delta along its neighbours, the pairs' directions tilt and the push grows along delta
+//  (on the 3D lattice at re = 2.1, the slide's stiffness from the neighbours outside the
+//  column, sum_j [w/r^2 + r (w/r^2)' e_z^2], is +1.56 / l0^2 for a vertical slide: the push
+//  is (P_i - Pmin_i) d/n0 1.56 delta / l0^2, along delta). In the still tank of
+//  StillTankValidation (correctedFluid, wallPressure hydrostatic) the columns at the tank's
+//  vertical edges slide up from 0.65 s (largest displacement 0.53 l0 at 1 s); with the
+//  repulsion scaled by 0.6 / 0.3 / 0: 0.26 / 0.08 / 0.025 l0, and without it 0.027 l0 after
+//  10 s (2D: 0.27 -> 0.005 l0 at 1 s). Close pairs are then kept apart by the collision model
+//  alone (boundary/collision.hpp): use it with `collision`. Not for violent flow: the damBreak
+//  tutorial at L/15 to 1 s with correctedFluid, hydrostatic and no repulsion ran its front
+//  0.225 L (RMS) from Martin & Moyce's against 0.107 with eq. (8), and lost 20 fluid particles
+//  over the walls against 2.
+//
 //  Where C_i is nearly singular (a particle with few neighbours, in spray) the inverse would
 //  amplify noise; there the plain eq. (7) form is used, whose pair forces all repel. The test
 //  is the smallest eigenvalue of C_i against its value 1/d in a full neighbourhood: on a
@@ -38,6 +54,9 @@
 #include "neighbour/NeighbourList.hpp"
 #include "operators/MpsParameters.hpp"
 #include "particles/Particles.hpp"
+
+#include <string>
+#include <vector>
 
 namespace mps
 {
@@ -51,8 +70,20 @@ enum class CorrectedFit
     fluid // fluid only; the repulsion over fluid, wall and dummy (`gradient: correctedFluid`)
 };
 
+//- Whether eq. (7)'s (P_i - Pmin_i) repulsion is added to the fit (`correctedRepulsion`).
+enum class CorrectedRepulsion
+{
+    pMin, // added (the default)
+    none  // the fit alone
+};
+
+const std::vector<std::string>& correctedRepulsionNames();
+//- The choice of a name in correctedRepulsionNames().
+CorrectedRepulsion correctedRepulsion(const std::string& name);
+
 Vector correctedPressureGradient(std::size_t i, const Particles& particles,
                                  std::span<const Neighbour> neighbours,
                                  const MpsParameters& parameters,
-                                 CorrectedFit fit = CorrectedFit::all);
+                                 CorrectedFit fit = CorrectedFit::all,
+                                 CorrectedRepulsion repulsion = CorrectedRepulsion::pMin);
 } // namespace mps

@@ -51,16 +51,18 @@ const char* name(GradientVariant variant)
 
 Vector pressureGradient(std::size_t i, const Particles& particles,
                         std::span<const Neighbour> neighbours, const MpsParameters& parameters,
-                        GradientVariant variant, bool dummiesCarryPressure)
+                        GradientVariant variant, bool dummiesCarryPressure,
+                        CorrectedRepulsion repulsion)
 {
     if (variant == GradientVariant::corrected)
     {
-        return correctedPressureGradient(i, particles, neighbours, parameters);
+        return correctedPressureGradient(i, particles, neighbours, parameters, CorrectedFit::all,
+                                         repulsion);
     }
     if (variant == GradientVariant::correctedFluid)
     {
         return correctedPressureGradient(i, particles, neighbours, parameters,
-                                         CorrectedFit::fluid);
+                                         CorrectedFit::fluid, repulsion);
     }
     const Scalar re = parameters.reGradient;
     const std::vector<Scalar>& p = particles.pressure;

@@ -23,6 +23,7 @@
 //      gradient: pMin        # pMin | symmetric | corrected | correctedFluid
 #include "neighbour/NeighbourList.hpp"
 #include "operators/MpsParameters.hpp"
+#include "operators/correctedPressureGradient.hpp"
 #include "particles/Particles.hpp"
 
 #include <string>
@@ -43,8 +44,10 @@ GradientVariant gradientVariant(const std::string& name);
 const char* name(GradientVariant variant);
 
 //- <grad P>_i of one particle; dummiesCarryPressure: the pair sums of pMin and symmetric take
-//  the dummies' pressure as well.
+//  the dummies' pressure as well; repulsion: whether corrected and correctedFluid add eq. (7)'s
+//  repulsion (correctedPressureGradient.hpp).
 Vector pressureGradient(std::size_t i, const Particles& particles,
                         std::span<const Neighbour> neighbours, const MpsParameters& parameters,
-                        GradientVariant variant, bool dummiesCarryPressure = false);
+                        GradientVariant variant, bool dummiesCarryPressure = false,
+                        CorrectedRepulsion repulsion = CorrectedRepulsion::pMin);
 } // namespace mps

@@ -19,6 +19,17 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     s.radiusGradient = radii.getOrDefault<double>("gradient", s.radiusNumberDensity, radius);
     s.radiusLaplacian = radii.get<double>("laplacian", radius);
     s.gradient = gradientVariant(dict.getWord("gradient", gradientVariantNames()));
+    s.correctedRepulsion = mps::correctedRepulsion(
+        dict.getWordOrDefault("correctedRepulsion", "pMin", correctedRepulsionNames()));
+    // `none` with eq. (7) or (8) would do nothing: their pair sums are their repulsion.
+    const bool corrected = s.gradient == GradientVariant::corrected ||
+                           s.gradient == GradientVariant::correctedFluid;
+    if (s.correctedRepulsion == CorrectedRepulsion::none && !corrected)
+    {
+        dict.error("correctedRepulsion", std::string("applies to gradient corrected or "
+                                                     "correctedFluid only, not ") +
+                                             name(s.gradient));
+    }
     s.sourceTerm = dict.getWordOrDefault("sourceTerm", "numberDensity", sourceTermNames());
     // Read whatever the source term, so switching sourceTerm needs no other edit.
     s.mixedGamma = dict.getOrDefault<double>("mixedGamma", 0.01, openInterval(0, 1));
@@ -83,7 +94,12 @@ std::string SchemeSettings::summary() const
     std::string text;
     text += format("    radius            re_n %.3g, re_grad %.3g, re_lap %.3g (x l0)\n",
                    radiusNumberDensity, radiusGradient, radiusLaplacian);
-    text += format("    gradient          %s\n", name(gradient));
+    text += format("    gradient          %s", name(gradient));
+    text += gradient == GradientVariant::corrected || gradient == GradientVariant::correctedFluid
+                ? format(", repulsion %s\n",
+                         correctedRepulsionNames()[static_cast<std::size_t>(correctedRepulsion)]
+                             .c_str())
+                : std::string("\n");
     text += format("    sourceTerm        %s", sourceTerm.c_str());
     text += sourceTerm == "mixed" ? format(", gamma %.3g", mixedGamma) : std::string();
     text += format(", relaxation %.3g\n", sourceRelaxation);

@@ -9,6 +9,7 @@
 //          gradient: 2.1        # re_grad
 //          laplacian: 4.0       # re_lap: viscosity and pressure Poisson equation
 //      gradient: pMin           # pMin (eq. 7) | symmetric (eq. 8) | corrected | correctedFluid
+//      correctedRepulsion: pMin # pMin | none (corrected gradients only)
 //      sourceTerm: numberDensity  # numberDensity | mixed | higherOrder | errorCompensating
 //      pressureLaplacian: standard  # standard | higherOrder (HL, higherOrderLaplacian.hpp)
 //      wallPressure: zeroFlux   # zeroFlux | hydrostatic (pressure/wallPressure.hpp)
@@ -42,6 +43,7 @@ struct SchemeSettings
     Scalar radiusGradient = 2.1;
     Scalar radiusLaplacian = 4.0;
     GradientVariant gradient = GradientVariant::pMin;
+    CorrectedRepulsion correctedRepulsion = CorrectedRepulsion::pMin;
     std::string sourceTerm = "numberDensity";
     Scalar sourceRelaxation = 1; // scales the source term
     Scalar mixedGamma = 0.01;    // density-error weight of the mixed source term

@@ -20,7 +20,8 @@ void SemiImplicitStep::correct(Particles& particles, Scalar dt)
                                    pressureGradient(i, particles, neighbours_[i], parameters_,
                                                     schemes_.gradient,
                                                     schemes_.dummyPressure ==
-                                                        DummyPressure::nearestWall);
+                                                        DummyPressure::nearestWall,
+                                                    schemes_.correctedRepulsion);
         }
     });
     parallelFor(n, [&](std::size_t i)

@@ -2,7 +2,9 @@
 //- The corrected gradient (operators/correctedPressureGradient.hpp) is exact for a linear
 //  pressure on a disordered arrangement, where eqs. (7) and (8) are not, and falls back to
 //  eq. (7) where the neighbourhood is too sparse to invert the moment matrix. correctedFluid is
-//  exact next to a wall whatever the wall's pressure, and its repulsion vanishes there.
+//  exact next to a wall whatever the wall's pressure, and its repulsion vanishes there. The
+//  repulsion pushes a sliding column further; without it (correctedRepulsion none) the fit is
+//  exact on any arrangement.
 #include "LatticeFixture.hpp"
 
 #include "operators/pressureGradient.hpp"
@@ -10,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 namespace
 {
@@ -153,6 +156,95 @@ TEST_P(CorrectedGradient, fluidFitRepulsionVanishesOnALatticeAgainstAWall)
     EXPECT_LT((g.fluid - slope).norm(), 1e-9 * slope.norm()) << g.fluid.transpose();
     // Measured: 1.5 % (2D) and 1.0 % (3D) short of rho g: the first row sinks.
     EXPECT_GT((g.all - slope).norm(), 0.005 * slope.norm()) << g.all.transpose();
+}
+
+//- Slides the lattice's centre column (the particles above and below the centre) by `delta`
+//  l0 upwards, sets the hydrostatic P = 1000 - rho g z at every particle's place and rebuilds
+//  the neighbour list: a column sliding along its neighbours, as the still tank's edge columns
+//  do, with the pressure that follows it.
+void slideCentreColumn(mps::test::Lattice& lattice, double delta)
+{
+    auto& p = lattice.particles;
+    const double l0 = lattice.parameters.l0;
+    const int up = p.dimension - 1;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        Vector across = p.position[i];
+        across[up] = 0;
+        if (across.norm() < 1e-9)
+        {
+            p.position[i][up] += delta * l0;
+        }
+        p.pressure[i] = 1000.0 - 1000.0 * 9.8 * p.position[i][up];
+    }
+    const auto& parameters = lattice.parameters;
+    lattice.cells.build(p.position, parameters.largestRadius(), parameters.dimension);
+    lattice.neighbours.build(p.position, lattice.cells, parameters.largestRadius(),
+                             std::vector<char>(p.size(), 1));
+}
+
+TEST_P(CorrectedGradient, repulsionPushesASlidingColumnFurtherAndNoneDoesNot)
+{
+    // correctedRepulsion: the (P_i - Pmin_i) push of eq. (7) is central, and on a cubic lattice
+    // a central push grows a column's slide along its neighbours (correctedPressureGradient.hpp).
+    // Without it the fit alone is exact for the hydrostatic pressure, so gravity and pressure
+    // balance at the slid place: no force to move the column on, none to bring it back.
+    const int d = GetParam();
+    mps::test::Lattice lattice(d, 4, 0.01, 2.1, 2.1, 2.1);
+    const double delta = 0.05;
+    slideCentreColumn(lattice, delta);
+    const int up = d - 1;
+    const auto upwardAcceleration = [&](mps::GradientVariant variant,
+                                        mps::CorrectedRepulsion repulsion)
+    {
+        const Vector gradient = mps::pressureGradient(
+            lattice.centre, lattice.particles, lattice.neighbours[lattice.centre],
+            lattice.parameters, variant, false, repulsion);
+        return -gradient[up] / 1000.0 - 9.8;
+    };
+    for (const auto variant : {mps::GradientVariant::corrected,
+                               mps::GradientVariant::correctedFluid})
+    {
+        EXPECT_NEAR(upwardAcceleration(variant, mps::CorrectedRepulsion::none), 0.0, 1e-9);
+        // Along the slide. Measured 0.220 m/s^2 (2D) and 0.315 (3D); to first order in delta
+        // (P_i - Pmin_i) d/(rho n0) S delta / l0 = 0.222 and 0.318, with P_i - Pmin_i = 2 rho g
+        // l0 (the column's particle 2 l0 above), n0 = 6.54 and 14.42 and the slide's stiffness
+        // S = 0.74 and 1.56 (correctedPressureGradient.hpp).
+        const double pushed = upwardAcceleration(variant, mps::CorrectedRepulsion::pMin);
+        std::cout << d << "D " << mps::name(variant)
+                  << ": upward acceleration of the column slid by "
+                  << delta << " l0, with the repulsion " << pushed << " m/s^2\n";
+        EXPECT_GT(pushed, 0.1);
+    }
+}
+
+TEST_P(CorrectedGradient, withoutRepulsionExactForLinearFieldOnAnyDisorder)
+{
+    // A disorder that is not odd about the centre, so that sum w r / r^2 is not zero: eq. (7)'s
+    // repulsion then adds to the fit, and only correctedRepulsion none is exact.
+    const int d = GetParam();
+    mps::test::Lattice lattice(d, 5, 0.01, 2.1, 2.1, 2.1);
+    auto& p = lattice.particles;
+    const Vector slope = d == 3 ? Vector(3.0e3, -2.0e3, 9.8e3) : Vector(3.0e3, 9.8e3, 0.0);
+    const int up = d - 1;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.position[i][up] > 0) // the rows above the centre pressed towards it
+        {
+            p.position[i][up] -= 0.1 * lattice.parameters.l0;
+        }
+    }
+    disorder(lattice, 0.0, slope);
+    const auto gradient = [&](mps::CorrectedRepulsion repulsion)
+    {
+        return mps::pressureGradient(lattice.centre, lattice.particles,
+                                     lattice.neighbours[lattice.centre], lattice.parameters,
+                                     mps::GradientVariant::corrected, false, repulsion);
+    };
+    const Vector none = gradient(mps::CorrectedRepulsion::none);
+    EXPECT_LT((none - slope).norm(), 1e-9 * slope.norm()) << none.transpose();
+    const Vector pMin = gradient(mps::CorrectedRepulsion::pMin);
+    EXPECT_GT((pMin - slope).norm(), 0.01 * slope.norm()) << pMin.transpose();
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, CorrectedGradient, ::testing::Values(2, 3));
