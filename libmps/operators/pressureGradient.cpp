@@ -49,6 +49,11 @@ const char* name(GradientVariant variant)
     return "pMin";
 }
 
+bool isCorrected(GradientVariant variant)
+{
+    return variant == GradientVariant::corrected || variant == GradientVariant::correctedFluid;
+}
+
 Vector pressureGradient(std::size_t i, const Particles& particles,
                         std::span<const Neighbour> neighbours, const MpsParameters& parameters,
                         GradientVariant variant, bool dummiesCarryPressure,

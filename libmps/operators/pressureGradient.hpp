@@ -42,6 +42,8 @@ enum class GradientVariant
 const std::vector<std::string>& gradientVariantNames();
 GradientVariant gradientVariant(const std::string& name);
 const char* name(GradientVariant variant);
+//- corrected or correctedFluid: the forms with a moment matrix (correctedPressureGradient.hpp).
+bool isCorrected(GradientVariant variant);
 
 //- <grad P>_i of one particle; dummiesCarryPressure: the pair sums of pMin and symmetric take
 //  the dummies' pressure as well; repulsion: whether corrected and correctedFluid add eq. (7)'s

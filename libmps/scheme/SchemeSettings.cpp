@@ -22,9 +22,7 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     s.correctedRepulsion = mps::correctedRepulsion(
         dict.getWordOrDefault("correctedRepulsion", "pMin", correctedRepulsionNames()));
     // `none` with eq. (7) or (8) would do nothing: their pair sums are their repulsion.
-    const bool corrected = s.gradient == GradientVariant::corrected ||
-                           s.gradient == GradientVariant::correctedFluid;
-    if (s.correctedRepulsion == CorrectedRepulsion::none && !corrected)
+    if (s.correctedRepulsion == CorrectedRepulsion::none && !isCorrected(s.gradient))
     {
         dict.error("correctedRepulsion", std::string("applies to gradient corrected or "
                                                      "correctedFluid only, not ") +
@@ -95,7 +93,7 @@ std::string SchemeSettings::summary() const
     text += format("    radius            re_n %.3g, re_grad %.3g, re_lap %.3g (x l0)\n",
                    radiusNumberDensity, radiusGradient, radiusLaplacian);
     text += format("    gradient          %s", name(gradient));
-    text += gradient == GradientVariant::corrected || gradient == GradientVariant::correctedFluid
+    text += isCorrected(gradient)
                 ? format(", repulsion %s\n",
                          correctedRepulsionNames()[static_cast<std::size_t>(correctedRepulsion)]
                              .c_str())
