@@ -36,15 +36,18 @@
 //  by delta along its neighbours, the pairs' directions tilt and the push grows along delta
 //  (on the 3D lattice at re = 2.1, the slide's stiffness from the neighbours outside the
 //  column, sum_j [w/r^2 + r (w/r^2)' e_z^2], is +1.56 / l0^2 for a vertical slide: the push
-//  is (P_i - Pmin_i) d/n0 1.56 delta / l0^2, along delta). In the still tank of
+//  is (P_i - Pmin_i) d/n0 1.56 delta / l0^2, along delta; 0.74 in 2D). In the still tank of
 //  StillTankValidation (correctedFluid, wallPressure hydrostatic) the columns at the tank's
 //  vertical edges slide up from 0.65 s (largest displacement 0.53 l0 at 1 s); with the
 //  repulsion scaled by 0.6 / 0.3 / 0: 0.26 / 0.08 / 0.025 l0, and without it 0.027 l0 after
-//  10 s (2D: 0.27 -> 0.005 l0 at 1 s). Close pairs are then kept apart by the collision model
-//  alone (boundary/collision.hpp): use it with `collision`. Not for violent flow: the damBreak
-//  tutorial at L/15 to 1 s with correctedFluid, hydrostatic and no repulsion ran its front
-//  0.225 L (RMS) from Martin & Moyce's against 0.107 with eq. (8), and lost 20 fluid particles
-//  over the walls against 2.
+//  10 s (2D: 0.27 -> 0.005 l0 at 1 s). Close pairs are then kept apart by nothing but the
+//  collision model, where it is on (boundary/collision.hpp); in the still tank and the sloshing
+//  tutorial no pair comes close (the same figures without collision; nor does the 2D still tank
+//  blow up with `corrected`, zeroFlux and no collision, as it did in the trial above with the
+//  schemes of then: 0.22 l0 at 1 s). Not for violent flow: the damBreak tutorial at L/15 to
+//  1 s with correctedFluid, hydrostatic and no repulsion ran its front 0.225 L (RMS) from
+//  Martin & Moyce's against 0.107 with eq. (8), and lost 20 fluid particles over the walls
+//  against 2.
 //
 //  Where C_i is nearly singular (a particle with few neighbours, in spray) the inverse would
 //  amplify noise; there the plain eq. (7) form is used, whose pair forces all repel. The test

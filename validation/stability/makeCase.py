@@ -53,6 +53,11 @@ SCHEMES: dict[str, tuple[str, dict]] = {
     "current-collision08": ("the tutorials' mpsSchemes with the collision reach 0.8 l0 instead "
                             "of 0.5 (the fine wet bed's close pairs, README)",
                             {"collision.distance": 0.8}),
+    "current-stillTank": ("the tutorials' mpsSchemes with the stillTank tutorial's three keys: "
+                          "gradient correctedFluid, correctedRepulsion none, wallPressure "
+                          "hydrostatic (tutorials/stillTank)",
+                          {"gradient": "correctedFluid", "correctedRepulsion": "none",
+                           "wallPressure": "hydrostatic"}),
     "current-dummyPressure": ("the tutorials' mpsSchemes with the dummies carrying their nearest "
                               "wall particle's pressure (dummyPressure: nearestWall)",
                               {"dummyPressure": "nearestWall"}),

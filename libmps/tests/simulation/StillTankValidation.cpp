@@ -1,18 +1,27 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-//- A tank of water at rest for 1 s with the damBreak schemes: the pressure at the floor is
-//  hydrostatic, no particle ends below the floor, and the particles stay near their places.
+//- A tank of water at rest for 1 s: the pressure at the floor is hydrostatic, no particle ends
+//  below the floor, and the particles stay near their places (issue 2: within 0.2 l0).
+//
+//  The case is tutorials/stillTank (water 0.15 m deep, 9 x 9 x 15 fluid particles at l0 =
+//  0.01 m, steps of 1e-3 s), cut to 1 s. Its schemes (the dam-break tutorials' but for
+//  `gradient: correctedFluid`, `correctedRepulsion: none`, `wallPressure: hydrostatic`, the
+//  choice for water at rest) meet the bound: measured 2026-12-15, largest displacement 0.025
+//  l0 at 1 s (0.027 after 10 s, median 0.001), mean floor pressure 1470.3 Pa (rho g h =
+//  1470). What held it: leaving out eq. (7)'s (P_i - Pmin) push, which grows a column's slide
+//  along its neighbours on the cubic lattice (operators/correctedPressureGradient.hpp; with the
+//  push: 0.53 l0 at 1 s, the columns at the tank's vertical edges). The dam-break tutorials'
+//  schemes (eq. 8) do not meet it (1.17 l0 measured): with them the same tank is checked for
+//  its floor pressure and against regressions of the drift only; the search below is theirs.
 //
 //  MPS pressure is noisy from step to step (the paper's "pressure oscillation"), so the floor
 //  pressure is its mean over the floor particles and over the second half second.
 //
-//  Measured (2026-12-14, 3D, 9 x 9 x 15 fluid particles, l0 = 0.01 m, dt 1e-3 s): see the
-//  printed figures; particles drift by up to about 1.9 l0 (median 0.6 l0)
-//  as the cubic lattice rearranges under the hydrostatic load. 2026-12-15, with the
-//  tutorials' XMPS at the paper's rate per second (xmpsReferenceDeltaT, 0.1 per step of
-//  1e-3 s instead of 0.01): largest 1.19 l0, floor 1,477 Pa (the table below is per step). Issue 2 asks for at most 0.2 l0;
-//  that target is NOT met by the present schemes, so the displacement bound below guards the
-//  measured behaviour against regressions only. What is known (2D tank 19 x 15 in a 0.2 m
-//  wide tank, 1 s):
+//  The search, with the dam-break schemes unless said (2026-12-14 and 15, the same tank; until
+//  the stillTank tutorial it was built on a copy of the damBreak tutorial): particles drift by
+//  up to about 1.9 l0 (median 0.6 l0) as the cubic lattice rearranges under the hydrostatic
+//  load; with the tutorials' XMPS at the paper's rate per second (xmpsReferenceDeltaT, 0.1 per
+//  step of 1e-3 s instead of 0.01): largest 1.19 l0, floor 1,477 Pa (the table below is per
+//  step). What was known then (2D tank 19 x 15 in a 0.2 m wide tank, 1 s):
 //  - eq. (8): rows 1 and 2 above the floor shear against each other from 0.025 s (pair
 //    repulsion on a square lattice is unstable to row shear at re 2.1); max 0.9, median 0.38 l0;
 //  - `gradient: corrected` removes that in the bulk (median 0.002 l0 at 0.1 s instead of
@@ -94,9 +103,19 @@
 //  two fluid neighbours; raising beta to 0.985 does not flag it (the distribution criterion
 //  sees walls and dummies above the water as a full neighbourhood). Forcing the whole top wall
 //  row to P = 0 (a trial) held the tank better at first (0.002 / 0.067 l0 at 0.1 / 0.5 s) and
-//  worse at 1 s (0.71 l0, the columns beside the walls lower down moving): the wall rows near
-//  the surface are the next thing to look at for the 0.2 l0 target.
+//  worse at 1 s (0.71 l0, the columns beside the walls lower down moving). Those wall rows were
+//  the seed, not the cause: the edge columns slide neutrally as far as the fit goes (their
+//  pressure follows their height) and the (P_i - Pmin) push grows the slide; XMPS over the
+//  walls too (their zero velocity in its sum, a trial) holds the tank for 1 s (0.079 l0, but
+//  0.39 l0 at 2 s as the bulk settles) by a wall friction that ruins the dam break (column
+//  height error 0.58 L against 0.03); without the push the tank holds (the header's top).
 #include "StillTankCase.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 
 namespace
@@ -104,10 +123,29 @@ namespace
 constexpr double l0 = 0.01;
 constexpr double depth = 0.15;
 
-TEST(StillTank, hydrostaticPressureAndParticlesAtRest)
+struct StillTankResult
 {
-    mps::test::CaseFixture tank("damBreak");
-    mps::test::makeStillTank(tank, "1.0");
+    double floorPressure;  // mean over 0.5-1 s, Pa
+    double largest;        // largest fluid displacement at 1 s, in l0
+    long belowFloor;       // fluid particles ending under the floor
+};
+
+//- tutorials/stillTank for 1 s, with the schemes (system/mpsSchemes) of `tutorial`.
+StillTankResult stillTankWithTheSchemesOf(const std::string& tutorial)
+{
+    mps::test::CaseFixture tank("stillTank");
+    tank.set("system/controlDict", "endTime", "1.0");
+    tank.set("system/controlDict", "writeInterval", "1.0");
+    std::filesystem::remove(tank.root() / "system/sampleDict");
+    if (tutorial != "stillTank")
+    {
+        std::ifstream in(std::filesystem::path(MPS_SOURCE_DIR) / "tutorials" / tutorial /
+                         "system/mpsSchemes");
+        std::stringstream schemes;
+        schemes << in.rdbuf();
+        EXPECT_FALSE(schemes.str().empty()) << tutorial << " has no system/mpsSchemes";
+        tank.write("system/mpsSchemes", schemes.str());
+    }
     const mps::Particles initial = tank.generate();
     double sum = 0;
     long count = 0;
@@ -119,22 +157,34 @@ TEST(StillTank, hydrostaticPressureAndParticlesAtRest)
             ++count;
         }
     });
-    ASSERT_GT(count, 0);
-    const double expected = 1000 * 9.8 * depth;
-    const double floorPressure = sum / count;
-    std::cout << "mean floor pressure over 0.5-1 s " << floorPressure << " Pa, rho g h = "
-              << expected << " Pa\n";
-    EXPECT_NEAR(floorPressure, expected, 0.05 * expected);
-
+    StillTankResult result{count > 0 ? sum / count : std::nan(""),
+                           mps::test::largestFluidDisplacement(initial, final, l0), 0};
     for (std::size_t i = 0; i < final.size(); ++i)
     {
-        if (final.isFluid(i))
-        {
-            EXPECT_GT(final.position[i][2], 0.0) << "particle " << final.id[i] << " below floor";
-        }
+        result.belowFloor += final.isFluid(i) && final.position[i][2] <= 0.0;
     }
-    const double largest = mps::test::largestFluidDisplacement(initial, final, l0);
-    std::cout << "largest displacement " << largest << " l0 (issue 2 target: 0.2 l0)\n";
-    EXPECT_LT(largest, 3.0); // regression guard on the measured ~1.8 l0, not the target
+    std::cout << tutorial << " schemes: mean floor pressure over 0.5-1 s " << result.floorPressure
+              << " Pa (rho g h = " << 1000 * 9.8 * depth << " Pa), largest displacement "
+              << result.largest << " l0 (issue 2: 0.2 l0), below the floor " << result.belowFloor
+              << "\n";
+    return result;
+}
+
+TEST(StillTank, hydrostaticPressureAndParticlesAtRest)
+{
+    const StillTankResult result = stillTankWithTheSchemesOf("stillTank");
+    const double expected = 1000 * 9.8 * depth;
+    EXPECT_NEAR(result.floorPressure, expected, 0.05 * expected);
+    EXPECT_EQ(result.belowFloor, 0);
+    EXPECT_LT(result.largest, 0.2); // issue 2's bound; measured 0.025
+}
+
+TEST(StillTank, hydrostaticPressureWithTheDamBreakSchemes)
+{
+    const StillTankResult result = stillTankWithTheSchemesOf("damBreak");
+    const double expected = 1000 * 9.8 * depth;
+    EXPECT_NEAR(result.floorPressure, expected, 0.05 * expected);
+    EXPECT_EQ(result.belowFloor, 0);
+    EXPECT_LT(result.largest, 3.0); // a regression guard on the measured 1.17 l0, not the target
 }
 } // namespace
