@@ -11,6 +11,8 @@
 
 #include <Eigen/IterativeLinearSolvers>
 
+#include <algorithm>
+
 namespace mps
 {
 namespace
@@ -51,13 +53,17 @@ private:
     ConjugateGradientWork work_;
 };
 
-//- The hierarchy is rebuilt every step: the particles move, so the unknowns, their order and
-//  the matrix pattern all change from one step to the next.
+//- The hierarchy is set up anew every setupInterval steps. In between, the last one is kept:
+//  the particles move, so the unknowns, their order and the matrix change, and the kept
+//  hierarchy follows the unknowns by particle id (SmoothedAggregation::remap); its coarse levels
+//  are then those of an older matrix, a weaker preconditioner the more the particles have moved
+//  (ppeBenchmark -reuse). A kept hierarchy that needs more than twice the iterations of the
+//  last fresh one is set up anew at the next step.
 class MultigridConjugateGradientSolver : public PressureSolver
 {
 public:
-    MultigridConjugateGradientSolver(double tolerance, int maxIter)
-        : tolerance_(tolerance), maxIter_(maxIter)
+    MultigridConjugateGradientSolver(double tolerance, int maxIter, int setupInterval)
+        : tolerance_(tolerance), maxIter_(maxIter), setupInterval_(setupInterval)
     {
     }
 
@@ -68,21 +74,83 @@ public:
         {
             return {};
         }
-        multigrid_.setup(A);
-        return preconditionedConjugateGradient(
+        const bool keep = stepsSinceSetup_ < setupInterval_ &&
+                          ids_.size() == static_cast<std::size_t>(A.rows()) &&
+                          !previousIds_.empty();
+        if (keep)
+        {
+            multigrid_.remap(A, oldRows());
+            ++stepsSinceSetup_;
+        }
+        else
+        {
+            multigrid_.setup(A);
+            stepsSinceSetup_ = 1;
+        }
+        previousIds_.swap(ids_);
+        ids_.clear();
+        const SolverReport report = preconditionedConjugateGradient(
             A, b, x, tolerance_, maxIter_,
             [this](const Eigen::VectorXd& r, Eigen::VectorXd& z) { multigrid_.apply(r, z); },
             work_);
+        if (!keep)
+        {
+            setupIterations_ = report.iterations;
+        }
+        else if (report.iterations > 2 * setupIterations_)
+        {
+            stepsSinceSetup_ = setupInterval_; // worn out: set up anew next step
+        }
+        return report;
     }
+
+    bool wantsUnknownIds() const override { return setupInterval_ > 1; }
+    void setUnknownIds(const std::vector<Label>& ids) override { ids_ = ids; }
 
     std::string description() const override
     {
+        if (setupInterval_ > 1)
+        {
+            return format("PCG (multigrid preconditioner set up every %d steps, tolerance %g, "
+                          "maxIter %d)",
+                          setupInterval_, tolerance_, maxIter_);
+        }
         return describe("multigrid", tolerance_, maxIter_);
     }
 
 private:
+    //- For each unknown of this solve, its row in the last solve (-1: not an unknown then).
+    std::vector<int> oldRows()
+    {
+        Label largest = 0;
+        for (const Label id : ids_)
+        {
+            largest = std::max(largest, id);
+        }
+        for (const Label id : previousIds_)
+        {
+            largest = std::max(largest, id);
+        }
+        rowOfId_.assign(static_cast<std::size_t>(largest) + 1, -1);
+        for (std::size_t k = 0; k < previousIds_.size(); ++k)
+        {
+            rowOfId_[static_cast<std::size_t>(previousIds_[k])] = static_cast<int>(k);
+        }
+        std::vector<int> rows(ids_.size());
+        for (std::size_t k = 0; k < ids_.size(); ++k)
+        {
+            rows[k] = rowOfId_[static_cast<std::size_t>(ids_[k])];
+        }
+        return rows;
+    }
+
     double tolerance_;
     int maxIter_;
+    int setupInterval_;
+    int stepsSinceSetup_ = 0;
+    int setupIterations_ = 0;
+    std::vector<Label> ids_, previousIds_;
+    std::vector<int> rowOfId_;
     SmoothedAggregation multigrid_;
     PreconditionedConjugateGradientWork work_;
 };
@@ -137,9 +205,13 @@ std::unique_ptr<PressureSolver> makeConjugateGradientSolver(const Dictionary& di
         dict.getWordOrDefault("preconditioner", "diagonal", preconditionerNames());
     const double tolerance = dict.getOrDefault<double>("tolerance", 1.0e-8, openInterval(0, 1));
     const int maxIter = dict.getOrDefault<int>("maxIter", 1000, positiveInteger());
+    // Read whatever the preconditioner, so switching to multigrid needs no other edit.
+    const int setupInterval =
+        dict.getOrDefault<int>("multigridSetupInterval", 1, positiveInteger());
     if (preconditioner == "multigrid")
     {
-        return std::make_unique<MultigridConjugateGradientSolver>(tolerance, maxIter);
+        return std::make_unique<MultigridConjugateGradientSolver>(tolerance, maxIter,
+                                                                  setupInterval);
     }
     if (preconditioner == "incompleteCholesky")
     {

@@ -4,8 +4,10 @@
 //  Linear solvers for the pressure Poisson system, chosen by `solver` in system/mpsSolution:
 //    PCG      preconditioned conjugate gradients, warm-started from the last pressure;
 //             preconditioner diagonal (Jacobi) | none: our parallel PCG (conjugateGradient.hpp);
-//             multigrid: a smoothed-aggregation V-cycle (smoothedAggregation.hpp), rebuilt
-//             every step, whose iterations do not grow with the resolution;
+//             multigrid: a smoothed-aggregation V-cycle (smoothedAggregation.hpp), whose
+//             iterations do not grow with the resolution; set up anew every
+//             `multigridSetupInterval` steps (default 1), its coarse levels kept in between
+//             (SmoothedAggregation::remap, the unknowns followed by particle id);
 //             incompleteCholesky: Eigen's, its factor rebuilt every step
 //    cholmod  sparse Cholesky (SuiteSparse CHOLMOD), a direct solve: exact to round-off,
 //             for checking the iterative solver or for small cases
@@ -16,11 +18,13 @@
 //          preconditioner: diagonal
 //          tolerance: 1.0e-8     # relative residual |b - A x| / |b|
 //          maxIter: 1000
+//          multigridSetupInterval: 1  # steps between multigrid setups (multigrid only)
 #include "dictionary/Dictionary.hpp"
 #include "pressure/PressurePoissonSystem.hpp"
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace mps
 {
@@ -39,6 +43,11 @@ public:
     virtual SolverReport solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                                Eigen::VectorXd& x) = 0;
     virtual std::string description() const = 0;
+    //- Whether the solver keeps state from one step's system to the next and so wants the
+    //  particle id of each unknown row (setUnknownIds) before every solve.
+    virtual bool wantsUnknownIds() const { return false; }
+    //- ids[k]: the particle id of unknown row k of the next solve.
+    virtual void setUnknownIds(const std::vector<Label>& /*ids*/) {}
 };
 
 const std::vector<std::string>& pressureSolverNames();

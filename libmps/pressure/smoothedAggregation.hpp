@@ -66,6 +66,14 @@ public:
     //  differs from the matrix of the setup (ppeBenchmark -reuse measures by how much).
     void refresh(const SparseMatrix& A);
 
+    //- refresh for a matrix whose unknowns are renumbered, some dropped and some new: row k of
+    //  A is row oldRowOf[k] of the last setup's matrix, or new (-1). The finest prolongator's
+    //  rows follow their unknowns; a new unknown takes the row of its most strongly coupled
+    //  kept neighbour (none: an empty row, the smoother alone acts on it). Any prolongator
+    //  keeps the cycle symmetric positive definite. The solver keeps a hierarchy for a few
+    //  steps this way (`multigridSetupInterval`, PressureSolver.hpp).
+    void remap(const SparseMatrix& A, const std::vector<int>& oldRowOf);
+
     //- z = M^-1 r: one V-cycle from z = 0.
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
 

@@ -109,6 +109,7 @@ private:
     std::vector<Vector> velocityWork_;
     std::vector<char> movedByCollision_; // which fluid particles a collision moved this step
     Eigen::VectorXd pressureUnknowns_;
+    std::vector<Label> unknownIds_; // particle id of each unknown, for solvers that keep state
     std::optional<EnergyBudget> energyBudget_;
 };
 } // namespace mps

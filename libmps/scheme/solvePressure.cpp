@@ -58,6 +58,15 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     system_.assemble(particles, neighbours_, source_, parameters_, laplacianKind);
     report.unknowns = system_.unknownCount();
     system_.gather(particles.pressure, pressureUnknowns_);
+    if (solver_->wantsUnknownIds())
+    {
+        unknownIds_.resize(system_.unknownCount());
+        for (std::size_t k = 0; k < unknownIds_.size(); ++k)
+        {
+            unknownIds_[k] = particles.id[system_.particleOf(k)];
+        }
+        solver_->setUnknownIds(unknownIds_);
+    }
     times.assembly += wallClock() - start;
 
     start = wallClock();

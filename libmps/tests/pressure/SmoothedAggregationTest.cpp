@@ -51,12 +51,13 @@ struct Tank
     }
 };
 
-std::unique_ptr<mps::PressureSolver> multigridSolver(double tolerance)
+std::unique_ptr<mps::PressureSolver> multigridSolver(double tolerance, int setupInterval = 1)
 {
-    char text[128];
+    char text[160];
     std::snprintf(text, sizeof text,
-                  "solver: PCG\npreconditioner: multigrid\ntolerance: %g\nmaxIter: 1000",
-                  tolerance);
+                  "solver: PCG\npreconditioner: multigrid\ntolerance: %g\nmaxIter: 1000\n"
+                  "multigridSetupInterval: %d",
+                  tolerance, setupInterval);
     return mps::makePressureSolver(mps::Dictionary::fromString(text, "mpsSolution"));
 }
 
@@ -148,6 +149,73 @@ TEST(SmoothedAggregation, sameBitsWithOneThreadAndTwo)
     mps::setThreadCount(threads);
     EXPECT_EQ(x[0], x[1]); // bit for bit
 }
+//- B = Q A Q^T with row k of A as row order[k] of B: the same PPE with its unknowns renumbered.
+mps::SparseMatrix renumbered(const mps::SparseMatrix& A, const std::vector<int>& order)
+{
+    std::vector<Eigen::Triplet<double>> entries;
+    for (Eigen::Index i = 0; i < A.rows(); ++i)
+    {
+        for (mps::SparseMatrix::InnerIterator it(A, i); it; ++it)
+        {
+            entries.emplace_back(order[static_cast<std::size_t>(i)],
+                                 order[static_cast<std::size_t>(it.col())], it.value());
+        }
+    }
+    mps::SparseMatrix B(A.rows(), A.cols());
+    B.setFromTriplets(entries.begin(), entries.end());
+    return B;
+}
+
+TEST(SmoothedAggregation, keptHierarchyFollowsTheUnknownsById)
+{
+    // multigridSetupInterval 10: the second solve keeps the first's hierarchy. Its unknowns
+    // come in another order (reversed, as a re-sort by cell would shuffle them) and a tenth of
+    // them are new (ids never seen: they take a kept neighbour's prolongator row). The answer
+    // is still the system's, and the kept hierarchy costs hardly more iterations than a fresh
+    // one (here the matrix is the same, renumbered).
+    const Tank tank(24, 7);
+    const auto& A = tank.system.matrix();
+    const auto n = static_cast<std::size_t>(A.rows());
+    auto solver = multigridSolver(1e-10, 10);
+    ASSERT_TRUE(solver->wantsUnknownIds());
+    std::vector<mps::Label> ids(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        ids[k] = static_cast<mps::Label>(k);
+    }
+    solver->setUnknownIds(ids);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const auto first = solver->solve(A, tank.system.rhs(), x);
+    ASSERT_TRUE(first.converged);
+
+    std::vector<int> order(n);
+    std::vector<mps::Label> nextIds(n);
+    Eigen::VectorXd b(A.rows());
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        order[k] = static_cast<int>(n - 1 - k);
+        nextIds[n - 1 - k] = k % 10 == 3 ? static_cast<mps::Label>(n + k) : ids[k];
+        b[static_cast<Eigen::Index>(n - 1 - k)] = tank.system.rhs()[static_cast<Eigen::Index>(k)];
+    }
+    const mps::SparseMatrix B = renumbered(A, order);
+    solver->setUnknownIds(nextIds);
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(B.rows());
+    const auto kept = solver->solve(B, b, y);
+    const Solution fresh = multigrid(tank.system, 1e-10);
+    std::printf("fresh hierarchy %d iterations, kept and renumbered %d\n", fresh.iterations,
+                kept.iterations);
+    ASSERT_TRUE(kept.converged);
+    EXPECT_LT((b - B * y).norm() / b.norm(), 1.01e-10);
+    Eigen::VectorXd yInOldOrder(B.rows());
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        yInOldOrder[static_cast<Eigen::Index>(k)] = y[order[k]];
+    }
+    EXPECT_LT((yInOldOrder - x).norm() / x.norm(), 1e-7);
+    // Measured 18 and 18 (with empty prolongator rows for the new unknowns: 54).
+    EXPECT_LE(kept.iterations, fresh.iterations + 2);
+}
+
 TEST(SmoothedAggregation, uncoupledRowsStayOffTheCoarseLevels)
 {
     // The tank's PPE beside 3,000 rows with no off-diagonal entry (unknowns whose neighbours
