@@ -96,6 +96,9 @@ private:
         Eigen::VectorXd b, x, r, d;   // work vectors of the cycle
     };
 
+    //- The inverse diagonal and the eigenvalue estimate of level.A, which the smoother uses.
+    static void fitSmoother(Level& level);
+    static SparseMatrix transpose(const SparseMatrix& P);
     void smooth(Level& level, bool zeroGuess);
     void cycle(std::size_t l);
 

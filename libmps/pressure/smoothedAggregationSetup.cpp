@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //- The hierarchy of SmoothedAggregation (smoothedAggregation.hpp, setup steps 1-4): per level the
 //  inverse diagonal, the eigenvalue estimate the smoother needs, the aggregates, the smoothed
-//  prolongator and the Galerkin coarse matrix; the V-cycle is in smoothedAggregationCycle.cpp.
+//  prolongator and the Galerkin coarse matrix; the V-cycle is in smoothedAggregationCycle.cpp,
+//  keeping a hierarchy for the next matrix in smoothedAggregationReuse.cpp.
 #include "pressure/smoothedAggregation.hpp"
 
 #include "core/Parallel.hpp"
@@ -318,8 +319,7 @@ void SmoothedAggregation::setup(const SparseMatrix& A)
     while (true)
     {
         Level& level = levels_.back();
-        level.inverseDiagonal = inverseDiagonalOf(*level.A);
-        level.rho = largestEigenvalue(*level.A, level.inverseDiagonal);
+        fitSmoother(level);
         const Eigen::Index n = level.A->rows();
         level.b.resize(n);
         level.x.resize(n);
@@ -359,74 +359,15 @@ void SmoothedAggregation::setup(const SparseMatrix& A)
     directCoarse_ = direct;
 }
 
-void SmoothedAggregation::refresh(const SparseMatrix& A)
+void SmoothedAggregation::fitSmoother(Level& level)
 {
-    if (levels_.empty() || levels_.front().A->rows() != A.rows())
-    {
-        setup(A);
-        return;
-    }
-    Level& finest = levels_.front();
-    finest.A = &A;
-    finest.inverseDiagonal = inverseDiagonalOf(A);
-    finest.rho = largestEigenvalue(A, finest.inverseDiagonal);
-    if (levels_.size() == 1 && directCoarse_)
-    {
-        coarseFactor_.compute(Eigen::MatrixXd(A));
-    }
+    level.inverseDiagonal = inverseDiagonalOf(*level.A);
+    level.rho = largestEigenvalue(*level.A, level.inverseDiagonal);
 }
 
-void SmoothedAggregation::remap(const SparseMatrix& A, const std::vector<int>& oldRowOf)
+SparseMatrix SmoothedAggregation::transpose(const SparseMatrix& P)
 {
-    if (levels_.size() < 2)
-    {
-        setup(A); // one level: nothing coarse to keep
-        return;
-    }
-    Level& finest = levels_.front();
-    const SparseMatrix& old = finest.P;
-    SparseMatrix P(A.rows(), old.cols());
-    P.reserve(old.nonZeros());
-    for (Eigen::Index k = 0; k < A.rows(); ++k)
-    {
-        P.startVec(k);
-        int o = oldRowOf[static_cast<std::size_t>(k)];
-        const bool isNew = o < 0;
-        // A new unknown joins the aggregates of its most strongly coupled kept neighbour, as a
-        // leftover row joins a neighbouring aggregate in the setup. With an empty row the
-        // coarse levels would not see it: a tenth of the unknowns new took 54 iterations
-        // against a fresh setup's 18, 1 % 26; with the neighbour's row 18 and 18
-        // (SmoothedAggregationTest, 2026-12-15).
-        double strongest = 0;
-        for (SparseMatrix::InnerIterator it(A, k); isNew && it; ++it)
-        {
-            const int j = oldRowOf[static_cast<std::size_t>(it.col())];
-            if (it.col() != k && j >= 0 && std::abs(it.value()) > strongest)
-            {
-                strongest = std::abs(it.value());
-                o = j;
-            }
-        }
-        if (o < 0)
-        {
-            continue; // no kept neighbour: the smoother alone acts on it
-        }
-        for (SparseMatrix::InnerIterator it(old, o); it; ++it)
-        {
-            P.insertBack(k, it.col()) = it.value();
-        }
-    }
-    P.finalize();
-    finest.R = transposed(P);
-    finest.P = std::move(P);
-    const Eigen::Index n = A.rows();
-    finest.b.resize(n);
-    finest.x.resize(n);
-    finest.r.resize(n);
-    finest.d.resize(n);
-    finest.A = &A;
-    finest.inverseDiagonal = inverseDiagonalOf(A);
-    finest.rho = largestEigenvalue(A, finest.inverseDiagonal);
+    return transposed(P);
 }
 
 double SmoothedAggregation::operatorComplexity() const
