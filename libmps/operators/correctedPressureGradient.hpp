@@ -15,8 +15,9 @@
 //
 //  The repulsion part of eq. (7), (P_i - Pmin_i) d/n0 sum_j w_ij r_ij / |r_ij|^2, is added
 //  unchanged: it vanishes on a regular lattice, does not affect a linear field's gradient
-//  there, and keeps close pairs apart (without it the corrected form clusters particles; a
-//  2D still tank blew up at 0.8 s).
+//  there, and keeps close pairs apart (without it, in a first trial with the schemes of then,
+//  the corrected form clustered particles and a 2D still tank blew up at 0.8 s;
+//  `correctedRepulsion` below).
 //
 //  `gradient: correctedFluid` sums C_i and the pair sum over the fluid neighbours only, and the
 //  repulsion over every neighbour, dummies included. The wall then acts on the fluid through
@@ -42,9 +43,9 @@
 //  repulsion scaled by 0.6 / 0.3 / 0: 0.26 / 0.08 / 0.025 l0, and without it 0.027 l0 after
 //  10 s (2D: 0.27 -> 0.005 l0 at 1 s). Close pairs are then kept apart by nothing but the
 //  collision model, where it is on (boundary/collision.hpp); in the still tank and the sloshing
-//  tutorial no pair comes close (the same figures without collision; nor does the 2D still tank
-//  blow up with `corrected`, zeroFlux and no collision, as it did in the trial above with the
-//  schemes of then: 0.22 l0 at 1 s). Not for violent flow: the damBreak tutorial at L/15 to
+//  tank with these schemes no pair comes close (the same figures without collision; nor does
+//  the 2D still tank blow up with `corrected`, zeroFlux and no collision, as it did in the
+//  trial above: 0.22 l0 at 1 s). Not for violent flow: the damBreak tutorial at L/15 to
 //  1 s with correctedFluid, hydrostatic and no repulsion ran its front 0.225 L (RMS) from
 //  Martin & Moyce's against 0.107 with eq. (8), and lost 20 fluid particles over the walls
 //  against 2.
