@@ -6,6 +6,7 @@ POSIX). A reader sees the old file or the new one; a write that fails leaves the
     import atomicWrite
     atomicWrite.write_text(path, text)
     atomicWrite.save_figure(figure, path, dpi=150)   # the format from path's suffix
+    atomicWrite.write_plot(figure, path)             # laid out, saved at 150 dpi, "Wrote path"
 """
 from __future__ import annotations
 
@@ -32,3 +33,11 @@ def save_figure(figure, path, **options) -> None:
     partial = _partial(path)
     figure.savefig(partial, **options)
     os.replace(partial, path)
+
+
+def write_plot(figure, path) -> None:
+    """A tutorial's plot: figure laid out tightly, saved through save_figure at 150 dpi, and
+    "Wrote <path>" printed for the tutorial's log."""
+    figure.tight_layout()
+    save_figure(figure, path, dpi=150)
+    print(f"Wrote {path}")

@@ -57,6 +57,21 @@ def set_key(path: Path, dotted: str, value) -> None:
     raise KeyError(f"{path}: no key '{dotted}' to set")
 
 
+def get_number(path: Path, key: str) -> float:
+    """The number of a top-level `key: value` line of a YAML file. KeyError if the key is not
+    there, ValueError naming the file and line if its value is not a number."""
+    path = Path(path)
+    for number, line in enumerate(path.read_text().splitlines(), start=1):
+        match = re.match(rf"{re.escape(key)}:\s*([^#\s]+)", line)
+        if match:
+            try:
+                return float(match.group(1))
+            except ValueError:
+                raise ValueError(f"{path}:{number}: {key} '{match.group(1)}' is not a "
+                                 "number") from None
+    raise KeyError(f"{path}: no '{key}:' key")
+
+
 def remove_key(path: Path, key: str) -> None:
     """Drops a top-level `key:` line (e.g. maxCo, for a fixed time step) with the indented
     lines of its block, if it has one (e.g. shifting)."""

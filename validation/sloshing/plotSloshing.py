@@ -16,7 +16,6 @@ Examples:
 from __future__ import annotations
 
 import argparse
-import re
 import sys
 from pathlib import Path
 
@@ -37,6 +36,7 @@ import sloshingPeriod
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "damBreak"))
 import atomicWrite  # noqa: E402
 import damBreakData as dbd  # noqa: E402  (the probe CSV reader)
+import damBreakRun  # noqa: E402  (get_number: a dictionary's value)
 
 
 def parse_arguments(argv: list[str] | None) -> argparse.Namespace:
@@ -59,16 +59,10 @@ def parse_arguments(argv: list[str] | None) -> argparse.Namespace:
 
 def spacing_of(case: Path) -> float:
     """The lattice spacing l0 from system/particleGenDict (the water spans L - l0)."""
-    path = case / "system" / "particleGenDict"
-    for number, line in enumerate(path.read_text().splitlines(), start=1):
-        match = re.match(r"\s*spacing:\s*([^#\s]+)", line)
-        if match:
-            try:
-                return float(match.group(1))
-            except ValueError:
-                sys.exit(f"plotSloshing.py: error: {path}:{number}: spacing "
-                         f"'{match.group(1)}' is not a number")
-    sys.exit(f"plotSloshing.py: error: {path}: no 'spacing:' key")
+    try:
+        return damBreakRun.get_number(case / "system" / "particleGenDict", "spacing")
+    except (KeyError, ValueError) as error:
+        sys.exit(f"{Path(sys.argv[0]).name}: error: {error.args[0]}")
 
 
 def read_gauges(case: Path) -> tuple[np.ndarray, np.ndarray]:
@@ -114,10 +108,7 @@ def main(argv: list[str] | None = None) -> int:
     axes.set_ylabel("left - right water height (mm)")
     axes.legend(loc="upper right", fontsize=8)
     axes.set_title(f"First sloshing mode, l0 = {l0:g} m")
-    figure.tight_layout()
-    output = arguments.output or case / "sloshing.png"
-    atomicWrite.save_figure(figure, output, dpi=150)
-    print(f"Wrote {output}")
+    atomicWrite.write_plot(figure, arguments.output or case / "sloshing.png")
     return 0
 
 

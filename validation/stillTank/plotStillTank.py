@@ -39,26 +39,17 @@ sys.path.insert(0, str(VALIDATION / "sloshing"))
 sys.path.insert(0, str(VALIDATION / "stability"))
 import atomicWrite  # noqa: E402
 import damBreakData as dbd  # noqa: E402  (the probe CSV reader)
+import damBreakRun  # noqa: E402  (get_number: a dictionary's value)
 from plotSloshing import spacing_of  # noqa: E402
 import vtu  # noqa: E402  (the particles.vtu reader)
 
 
-def number_of(path: Path, pattern: str, what: str) -> float:
-    """The first number matching pattern's group 1 in a dictionary, or exit naming the file."""
-    for number, line in enumerate(path.read_text().splitlines(), start=1):
-        match = re.match(pattern, line)
-        if match:
-            try:
-                return float(match.group(1))
-            except ValueError:
-                sys.exit(f"plotStillTank.py: error: {path}:{number}: {what} "
-                         f"'{match.group(1)}' is not a number")
-    sys.exit(f"plotStillTank.py: error: {path}: no {what}")
-
-
 def hydrostatic_floor_pressure(case: Path, depth: float) -> float:
     """rho |g| h from the case's constant/ dictionaries."""
-    rho = number_of(case / "constant" / "transportProperties", r"\s*rho:\s*([^#\s]+)", "'rho:'")
+    try:
+        rho = damBreakRun.get_number(case / "constant" / "transportProperties", "rho")
+    except (KeyError, ValueError) as error:
+        sys.exit(f"plotStillTank.py: error: {error.args[0]}")
     g_path = case / "constant" / "g"
     match = re.search(r"^\s*g:\s*\[([^\]]*)\]", g_path.read_text(), re.MULTILINE)
     if not match:
@@ -134,10 +125,7 @@ def main(argv: list[str] | None = None) -> int:
     bottom.set_xlabel("t (s)")
     bottom.set_ylabel(f"pressure - rho g h (Pa)\n(rho g h = {expected:.0f} Pa)")
     bottom.legend(loc="upper right", fontsize=8)
-    figure.tight_layout()
-    output = arguments.output or case / "stillTank.png"
-    atomicWrite.save_figure(figure, output, dpi=150)
-    print(f"Wrote {output}")
+    atomicWrite.write_plot(figure, arguments.output or case / "stillTank.png")
     return 0
 
 
