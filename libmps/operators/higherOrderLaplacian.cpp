@@ -8,12 +8,17 @@ namespace mps
 {
 const std::vector<std::string>& pressureLaplacianNames()
 {
-    static const std::vector<std::string> names{"standard", "higherOrder"};
+    static const std::vector<std::string> names{"standard", "higherOrder",
+                                                "divergenceOfGradient"};
     return names;
 }
 
 PressureLaplacian pressureLaplacian(const std::string& name)
 {
+    if (name == "divergenceOfGradient")
+    {
+        return PressureLaplacian::divergenceOfGradient;
+    }
     return name == "higherOrder" ? PressureLaplacian::higherOrder : PressureLaplacian::standard;
 }
 
@@ -41,6 +46,10 @@ Scalar higherOrderLaplacianFactor(int dimension, Scalar l0, Scalar re)
 
 LaplacianCoefficient laplacianCoefficient(PressureLaplacian kind, const MpsParameters& parameters)
 {
+    if (kind == PressureLaplacian::divergenceOfGradient)
+    {
+        kind = PressureLaplacian::standard; // no pair coefficient of its own
+    }
     const Scalar re = parameters.reLaplacian;
     const Scalar factor =
         kind == PressureLaplacian::standard

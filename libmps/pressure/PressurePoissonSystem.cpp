@@ -27,6 +27,11 @@ void PressurePoissonSystem::assemble(const Particles& particles, const Neighbour
                                      const std::vector<Scalar>& source,
                                      const MpsParameters& parameters, PressureLaplacian kind)
 {
+    if (kind == PressureLaplacian::divergenceOfGradient)
+    {
+        assembleDivergenceOfGradient(particles, neighbours, source, parameters);
+        return;
+    }
     const std::size_t m = particleOf_.size();
     const Scalar re = parameters.reLaplacian;
     const LaplacianCoefficient coefficient = laplacianCoefficient(kind, parameters);

@@ -7,7 +7,8 @@
 //  that is not on the free surface)
 //      A_ii = c sum_j w_ij over fluid and wall neighbours j,   A_ij = -c w_ij for unknown j,
 //  with c = 2d/(lambda n0_lap) and w at re_lap (or the higher-order Laplacian's c_HL re/r^3,
-//  `pressureLaplacian: higherOrder`, higherOrderLaplacian.hpp). Free-surface neighbours carry P = 0 (Dirichlet)
+//  `pressureLaplacian: higherOrder`, higherOrderLaplacian.hpp; or A = G^T G, the divergence of
+//  the gradient, `pressureLaplacian: divergenceOfGradient`, divergenceOfGradient.hpp). Free-surface neighbours carry P = 0 (Dirichlet)
 //  and so appear on the diagonal only; dummy particles take no part. A is symmetric, and
 //  positive definite when every connected group of unknowns touches a Dirichlet particle
 //  (see groundIsolatedGroups). The matrix is assembled in parallel straight into compressed
@@ -50,6 +51,11 @@ public:
     void scatter(const Eigen::VectorXd& x, std::vector<Scalar>& pressure) const;
 
 private:
+    //- A = G^T G (divergenceOfGradient.cpp).
+    void assembleDivergenceOfGradient(const Particles& particles, const NeighbourList& neighbours,
+                                      const std::vector<Scalar>& source,
+                                      const MpsParameters& parameters);
+
     std::vector<std::int32_t> unknownOf_;
     std::vector<std::uint32_t> particleOf_;
     SparseMatrix matrix_;

@@ -30,7 +30,10 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     }
     s.sourceTerm = dict.getWordOrDefault("sourceTerm", "numberDensity", sourceTermNames());
     // Read whatever the source term, so switching sourceTerm needs no other edit.
-    s.mixedGamma = dict.getOrDefault<double>("mixedGamma", 0.01, openInterval(0, 1));
+    // 0: the velocity divergence alone (the projection's energy bound needs it).
+    s.mixedGamma = dict.getOrDefault<double>(
+        "mixedGamma", 0.01,
+        Check<double>{[](const double& g) { return g >= 0 && g < 1; }, "a number in [0, 1)"});
     s.sourceRelaxation = dict.getOrDefault<double>(
         "sourceRelaxation", 1.0,
         Check<double>{[](const double& a) { return a > 0 && a <= 1; }, "a number in (0, 1]"});
@@ -52,6 +55,7 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         Check<double>{[](const double& t) { return t >= 0 && t <= 1; }, "a time in [0, 1] s"});
     s.clipNegativePressure =
         dict.getWordOrDefault("negativePressure", "keep", {"keep", "clip"}) == "clip";
+    s.checkProjection(dict);
     if (const auto collision = dict.optionalSubDict("collision"))
     {
         s.collision.enabled = true;
@@ -75,6 +79,44 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
             shifting->getOrDefault<double>("maxShift", s.shifting.maxShift, openInterval(0, 1));
     }
     return s;
+}
+
+//- divergenceOfGradient is an exact projection only with the operators it is built from
+//  (pressure/divergenceOfGradient.hpp); with any other choice below it would be a Laplacian
+//  twice as wide for nothing.
+void SchemeSettings::checkProjection(const Dictionary& dict) const
+{
+    if (!isProjection())
+    {
+        return;
+    }
+    const auto require = [&](bool met, const std::string& what)
+    {
+        if (!met)
+        {
+            dict.error("pressureLaplacian", "divergenceOfGradient needs " + what);
+        }
+    };
+    require(gradient == GradientVariant::symmetric,
+            std::string("gradient symmetric (the transpose of the divergence), not ") +
+                name(gradient));
+    require(sourceTerm == "mixed",
+            "sourceTerm mixed (the velocity divergence), not " + sourceTerm);
+    require(!clipNegativePressure, "negativePressure keep (clipping breaks the projection)");
+    require(wallPressure == WallPressure::zeroFlux,
+            "wallPressure zeroFlux (the walls' zero velocity in the divergence)");
+    require(dummyPressure == DummyPressure::none,
+            "dummyPressure none (the dummies carry P = 0 in both operators)");
+}
+
+bool SchemeSettings::isProjection() const
+{
+    return mps::pressureLaplacian(pressureLaplacian) == PressureLaplacian::divergenceOfGradient;
+}
+
+bool SchemeSettings::dummiesCarryPressure() const
+{
+    return dummyPressure == DummyPressure::nearestWall || isProjection();
 }
 
 SourceTermSettings SchemeSettings::sourceTermSettings() const

@@ -12,6 +12,7 @@
 //      correctedRepulsion: pMin # pMin | none (corrected gradients only)
 //      sourceTerm: numberDensity  # numberDensity | mixed | higherOrder | errorCompensating
 //      pressureLaplacian: standard  # standard | higherOrder (HL, higherOrderLaplacian.hpp)
+//                                   # | divergenceOfGradient (pressure/divergenceOfGradient.hpp)
 //      wallPressure: zeroFlux   # zeroFlux | hydrostatic (pressure/wallPressure.hpp)
 //      dummyPressure: none      # none | nearestWall (boundary/dummyPressure.hpp)
 //      surfaceDetection:
@@ -66,9 +67,15 @@ struct SchemeSettings
     ShiftingSettings shifting;
 
     static SchemeSettings read(const Dictionary& dict);
+    void checkProjection(const Dictionary& dict) const;
     //- The XMPS epsilon of one step of dt.
     Scalar xmpsEpsilonFor(Scalar dt) const;
     SourceTermSettings sourceTermSettings() const;
+    //- pressureLaplacian divergenceOfGradient: the PPE is the exact projection.
+    bool isProjection() const;
+    //- Whether the pair sums of eq. (7) and (8) take the dummies' pressure (dummyPressure
+    //  nearestWall), or their P = 0 (the projection: its gradient is the divergence's transpose).
+    bool dummiesCarryPressure() const;
     SurfaceDetectionSettings surfaceDetectionSettings() const;
     //- One line per choice, for the solver's header.
     std::string summary() const;

@@ -19,8 +19,7 @@ void SemiImplicitStep::correct(Particles& particles, Scalar dt)
                                dt / parameters_.rho *
                                    pressureGradient(i, particles, neighbours_[i], parameters_,
                                                     schemes_.gradient,
-                                                    schemes_.dummyPressure ==
-                                                        DummyPressure::nearestWall,
+                                                    schemes_.dummiesCarryPressure(),
                                                     schemes_.correctedRepulsion);
         }
     });

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+//- Description
+//  The pressure Poisson equation as an exact projection, `pressureLaplacian:
+//  divergenceOfGradient` in system/mpsSchemes. MPS solves <lap P> = rho/dt <div u*> with a
+//  Laplacian model of its own (laplacian.hpp), then corrects u* with a gradient model: the
+//  divergence of the corrected velocity is not zero, and the correction can hand the fluid more
+//  kinetic energy than the prediction took (validation/stability/README.md, Energy). Here the
+//  Laplacian is the divergence model applied to the gradient model, so the correction is the
+//  orthogonal projection of u* onto the velocities whose MPS divergence vanishes.
+//
+//  With g_ij = w(r_ij) (r_j - r_i) / |r_ij|^2 and c = d / n0 (re = re_grad, n0 at re_grad),
+//      gradient   (G P)_f = c sum_j (P_f + P_j) g_fj        eq. (8), pressureGradient.hpp,
+//                                                           with the dummies at P = 0
+//      divergence (D u)_i = c sum_j (u_j - u_i) . g_ij      divergence.hpp (walls, dummies: u = 0)
+//  Summing by pairs, sum_i P_i (D u)_i = -sum_f u_f . (G P)_f, i.e. D = -G^T over the fluid's
+//  velocities and the unknowns' pressures. The equation D u = 0 for u = u* - dt/rho G P reads
+//      A P = b,   A = G^T G,   b = -(rho/dt) D u*,
+//  which is the mixed source (pressurePoissonSource.hpp) at gamma = 0. A is symmetric positive
+//  semi-definite; its stencil reaches 2 re_grad (the fluid particles between two unknowns).
+//  Then, with equal masses, |u|^2 = |u*|^2 - (dt/rho)^2 |G P|^2: the correction never adds
+//  kinetic energy, and a whole step (viscosity, gravity, the projection, r += dt u) never adds
+//  mechanical energy (the README derives it). The density term of the mixed source (gamma > 0)
+//  does work of its own: only gamma = 0 carries the bound; shifting and collisions are separate
+//  stages.
+//
+//  What the projection needs of the rest of the scheme (SchemeSettings refuses the others):
+//  gradient symmetric (the correction must use G), sourceTerm mixed, negativePressure keep
+//  (clipping P changes G P), wallPressure zeroFlux and dummyPressure none (the dummies carry
+//  P = 0 in both operators).
+//
+//  An unknown that no fluid particle reaches within re_grad (a wall particle further out, in
+//  reach of the Laplacian radius only) has an empty column of G and acts on nothing: its row
+//  is P = 0.
+#include "neighbour/NeighbourList.hpp"
+#include "operators/MpsParameters.hpp"
+#include "particles/Particles.hpp"
+#include "pressure/PressurePoissonSystem.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mps
+{
+//- G: d rows a fluid particle (in particle order, x then y then z), one column an unknown
+//  (unknownOf[j] >= 0), then one row for each unknown that no fluid particle reaches, with a
+//  single 1 on its column so that A = G^T G stays definite (emptyColumns lists those unknowns).
+SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& neighbours,
+                            const std::vector<std::int32_t>& unknownOf, std::size_t unknowns,
+                            const MpsParameters& parameters,
+                            std::vector<std::int32_t>* emptyColumns = nullptr);
+} // namespace mps

@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//- pressureLaplacian divergenceOfGradient (pressure/divergenceOfGradient.hpp): on a jittered
+//  block of fluid over a wall and two dummy layers, with a random u*, the matrix is the
+//  divergence of the gradient as the operators compute them, the corrected velocity has zero
+//  MPS divergence at every unknown, and the correction takes out exactly |u* - u|^2 of kinetic
+//  energy (an orthogonal projection). The standard Laplacian leaves a divergence: the check
+//  can fail.
+#include "boundary/surfaceDetection.hpp"
+#include "kernel/ReferenceValues.hpp"
+#include "neighbour/CellList.hpp"
+#include "operators/divergence.hpp"
+#include "operators/numberDensity.hpp"
+#include "operators/pressureGradient.hpp"
+#include "pressure/PressurePoissonSystem.hpp"
+#include "pressure/divergenceOfGradient.hpp"
+#include "pressure/pressurePoissonSource.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace
+{
+constexpr double l0 = 0.01, rho = 1000, dt = 1e-3;
+
+struct Tank
+{
+    mps::Particles particles;
+    mps::MpsParameters parameters;
+    mps::NeighbourList neighbours;
+    std::vector<char> unknown;
+    std::vector<double> source;
+
+    Tank()
+    {
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> jitter(-0.1 * l0, 0.1 * l0);
+        std::uniform_real_distribution<double> speed(-0.1, 0.1);
+        const int side = 7;
+        for (int k = 0; k < side; ++k)
+            for (int j = 0; j < side; ++j)
+                for (int i = 0; i < side; ++i)
+                {
+                    particles.add(mps::Vector(i * l0 + jitter(random), j * l0 + jitter(random),
+                                              k * l0 + jitter(random)),
+                                  mps::ParticleType::fluid);
+                    particles.velocity.back() =
+                        mps::Vector(speed(random), speed(random), speed(random));
+                }
+        // The floor reaches 3 l0 past the fluid on every side: its outer particles are more
+        // than re_grad from any fluid particle, the unknowns with an empty column of G.
+        for (int k = 1; k <= 3; ++k)
+            for (int j = -3; j < side + 3; ++j)
+                for (int i = -3; i < side + 3; ++i)
+                {
+                    particles.add(mps::Vector(i * l0, j * l0, -k * l0),
+                                  k == 1 ? mps::ParticleType::wall : mps::ParticleType::dummy);
+                }
+        parameters.l0 = l0;
+        parameters.rho = rho;
+        parameters.reNumberDensity = parameters.reGradient = parameters.reLaplacian = 2.1 * l0;
+        parameters.reference = mps::referenceValues(3, l0, 2.1 * l0, 2.1 * l0, 2.1 * l0);
+
+        mps::CellList cells;
+        std::vector<char> rows(particles.size());
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            rows[i] = particles.type[i] != mps::ParticleType::dummy;
+        }
+        cells.build(particles.position, parameters.largestRadius(), 3);
+        neighbours.build(particles.position, cells, parameters.largestRadius(), rows);
+        mps::numberDensity(neighbours, parameters.reNumberDensity, rows, particles.numberDensity);
+        std::vector<char> surface;
+        mps::detectSurface(particles.numberDensity, 0.97, parameters.reference.n0, rows, surface);
+        unknown.assign(particles.size(), 0);
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            unknown[i] = particles.type[i] == mps::ParticleType::wall ||
+                         (particles.type[i] == mps::ParticleType::fluid && !surface[i]);
+        }
+        // The mixed source at gamma = 0: -(rho/dt) <div u*>.
+        mps::pressurePoissonSource({mps::SourceTerm::mixed, 0.0, 1.0}, particles, neighbours,
+                                   unknown, parameters, dt, source);
+    }
+
+    std::size_t fluidCount() const { return 7 * 7 * 7; }
+
+    //- (G P)_f, the correction's gradient (symmetric, the dummies at P = 0).
+    mps::Vector gradient(std::size_t f) const
+    {
+        return mps::pressureGradient(f, particles, neighbours[f], parameters,
+                                     mps::GradientVariant::symmetric, true);
+    }
+
+    //- The largest |<div u>| over the unknowns.
+    double largestDivergence(const std::vector<mps::Vector>& u) const
+    {
+        double largest = 0;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (unknown[i])
+            {
+                largest = std::max(largest, std::abs(mps::divergence(
+                                                i, particles.position, u, neighbours[i],
+                                                parameters)));
+            }
+        }
+        return largest;
+    }
+
+    //- Solves the system of the given Laplacian and corrects u*: the corrected velocities.
+    std::vector<mps::Vector> corrected(mps::PressureLaplacian kind, mps::PressurePoissonSystem& system)
+    {
+        system.setUnknowns(unknown);
+        system.assemble(particles, neighbours, source, parameters, kind);
+        Eigen::ConjugateGradient<mps::SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
+        cg.setTolerance(1e-14);
+        cg.setMaxIterations(20000);
+        cg.compute(system.matrix());
+        const Eigen::VectorXd p = cg.solve(system.rhs());
+        std::fill(particles.pressure.begin(), particles.pressure.end(), 0.0);
+        system.scatter(p, particles.pressure);
+        std::vector<mps::Vector> u = particles.velocity;
+        for (std::size_t f = 0; f < fluidCount(); ++f)
+        {
+            u[f] -= dt / rho * gradient(f);
+        }
+        return u;
+    }
+};
+
+TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem)
+{
+    Tank tank;
+    mps::PressurePoissonSystem system;
+    system.setUnknowns(tank.unknown);
+    system.assemble(tank.particles, tank.neighbours, tank.source, tank.parameters,
+                    mps::PressureLaplacian::divergenceOfGradient);
+    const mps::SparseMatrix& a = system.matrix();
+    const mps::SparseMatrix transposed = a.transpose();
+    EXPECT_LT((a - transposed).norm(), 1e-12 * a.norm());
+
+    // A random pressure P on the unknowns: A P must be -<div (G P)> (D = -G^T) on every
+    // unknown that a fluid particle reaches, and P itself on the others.
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> pressure(-100, 1000);
+    Eigen::VectorXd p(static_cast<Eigen::Index>(system.unknownCount()));
+    for (Eigen::Index k = 0; k < p.size(); ++k)
+    {
+        p[k] = pressure(random);
+    }
+    std::fill(tank.particles.pressure.begin(), tank.particles.pressure.end(), 0.0);
+    system.scatter(p, tank.particles.pressure);
+    std::vector<mps::Vector> gp(tank.particles.size(), mps::Vector::Zero());
+    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
+    {
+        gp[f] = tank.gradient(f);
+    }
+    const Eigen::VectorXd ap = a * p;
+    std::vector<std::int32_t> empty;
+    mps::gradientMatrix(tank.particles, tank.neighbours, [&]
+    {
+        std::vector<std::int32_t> of(tank.particles.size());
+        for (std::size_t i = 0; i < of.size(); ++i)
+        {
+            of[i] = system.unknownOf(i);
+        }
+        return of;
+    }(), system.unknownCount(), tank.parameters, &empty);
+    ASSERT_GT(empty.size(), 0u); // the floor's outer ring
+    const double scale = ap.cwiseAbs().maxCoeff();
+    std::size_t checked = 0;
+    for (Eigen::Index k = 0; k < p.size(); ++k)
+    {
+        const std::size_t i = system.particleOf(static_cast<std::size_t>(k));
+        const bool isEmpty = std::find(empty.begin(), empty.end(), k) != empty.end();
+        const double expected =
+            isEmpty ? p[k]
+                    : -mps::divergence(i, tank.particles.position, gp, tank.neighbours[i],
+                                       tank.parameters);
+        EXPECT_NEAR(ap[k], expected, 1e-11 * scale) << "unknown " << k;
+        checked += !isEmpty;
+    }
+    EXPECT_GT(checked, 200u); // the interior fluid and the floor under it
+}
+
+TEST(DivergenceOfGradient, correctsToZeroDivergenceByAnOrthogonalProjection)
+{
+    Tank tank;
+    const std::vector<mps::Vector> uStar = tank.particles.velocity;
+    const double before = tank.largestDivergence(uStar);
+    ASSERT_GT(before, 1.0); // random velocities of 0.1 m/s over 0.01 m: about 10 per s
+
+    mps::PressurePoissonSystem system;
+    const std::vector<mps::Vector> u =
+        tank.corrected(mps::PressureLaplacian::divergenceOfGradient, system);
+    // CG to 1e-14 of |b|: the divergence left is round-off.
+    EXPECT_LT(tank.largestDivergence(u), 1e-9 * before);
+
+    // Pythagoras: |u*|^2 = |u|^2 + |u* - u|^2, so the kinetic energy falls by |u* - u|^2 / 2.
+    double kineticStar = 0, kinetic = 0, removed = 0;
+    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
+    {
+        kineticStar += uStar[f].squaredNorm();
+        kinetic += u[f].squaredNorm();
+        removed += (uStar[f] - u[f]).squaredNorm();
+    }
+    EXPECT_GT(removed, 0.01 * kineticStar);
+    EXPECT_NEAR(kineticStar - kinetic, removed, 1e-9 * kineticStar);
+    // The unknowns no fluid particle reaches carry P = 0.
+    for (std::size_t k = 0; k < system.unknownCount(); ++k)
+    {
+        const std::size_t i = system.particleOf(k);
+        if (tank.particles.type[i] == mps::ParticleType::wall &&
+            (tank.particles.position[i].x() < -2.5 * l0 ||
+             tank.particles.position[i].x() > 9.5 * l0))
+        {
+            EXPECT_EQ(tank.particles.pressure[i], 0.0) << "wall particle " << i;
+        }
+    }
+}
+
+TEST(DivergenceOfGradient, theStandardLaplacianLeavesADivergence)
+{
+    Tank tank;
+    const double before = tank.largestDivergence(tank.particles.velocity);
+    mps::PressurePoissonSystem system;
+    const std::vector<mps::Vector> u = tank.corrected(mps::PressureLaplacian::standard, system);
+    // The approximate projection of MPS: the Laplacian model is not D G.
+    EXPECT_GT(tank.largestDivergence(u), 0.05 * before);
+}
+} // namespace

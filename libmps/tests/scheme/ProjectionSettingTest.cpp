@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `pressureLaplacian: divergenceOfGradient` in system/mpsSchemes (pressure/divergenceOfGradient.hpp):
+// read with the operators it is the projection of; each other choice that would break the
+// projection refused with the file, the line and what it needs; mixedGamma 0 accepted.
+#include "core/Error.hpp"
+#include "scheme/SchemeSettings.hpp"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+const std::string projection = "radius: {numberDensity: 2.1, laplacian: 2.1}\n"
+                               "surfaceDetection: {type: numberDensity, beta: 0.97}\n"
+                               "pressureLaplacian: divergenceOfGradient\n"; // line 3
+
+//- The message of the InputError that reading the text throws, or "" if it reads.
+std::string errorOf(const std::string& text)
+{
+    try
+    {
+        mps::SchemeSettings::read(mps::Dictionary::fromString(text, "system/mpsSchemes"));
+    }
+    catch (const mps::InputError& error)
+    {
+        return error.what();
+    }
+    return "";
+}
+
+mps::SchemeSettings read(const std::string& keys)
+{
+    return mps::SchemeSettings::read(
+        mps::Dictionary::fromString(projection + keys, "system/mpsSchemes"));
+}
+
+std::string readError(const std::string& keys) { return errorOf(projection + keys); }
+
+const std::string valid = "gradient: symmetric\nsourceTerm: mixed\nmixedGamma: 0\n";
+
+TEST(ProjectionSetting, readsWithTheSymmetricGradientAndTheMixedSource)
+{
+    const mps::SchemeSettings schemes = read(valid);
+    EXPECT_TRUE(schemes.isProjection());
+    EXPECT_TRUE(schemes.dummiesCarryPressure()); // at P = 0, as in the divergence
+    EXPECT_EQ(schemes.mixedGamma, 0.0);
+    EXPECT_NE(schemes.summary().find("pressureLaplacian divergenceOfGradient"), std::string::npos)
+        << schemes.summary();
+    EXPECT_FALSE(mps::SchemeSettings::read(mps::Dictionary::fromString(
+                     "radius: {numberDensity: 2.1, laplacian: 2.1}\n"
+                     "surfaceDetection: {type: numberDensity, beta: 0.97}\n"
+                     "gradient: symmetric\n",
+                     "system/mpsSchemes"))
+                     .dummiesCarryPressure());
+}
+
+TEST(ProjectionSetting, refusesWhatWouldBreakTheProjection)
+{
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {"gradient: pMin\nsourceTerm: mixed\n", "needs gradient symmetric"},
+        {"gradient: corrected\nsourceTerm: mixed\n", "not corrected"},
+        {"gradient: symmetric\nsourceTerm: numberDensity\n", "needs sourceTerm mixed"},
+        {valid + "negativePressure: clip\n", "needs negativePressure keep"},
+        {valid + "wallPressure: hydrostatic\n", "needs wallPressure zeroFlux"},
+        {valid + "dummyPressure: nearestWall\n", "needs dummyPressure none"},
+    };
+    for (const auto& [keys, expected] : cases)
+    {
+        const std::string message = readError(keys);
+        EXPECT_NE(message.find("system/mpsSchemes:3"), std::string::npos) << message;
+        EXPECT_NE(message.find(expected), std::string::npos) << keys << " -> " << message;
+    }
+    EXPECT_EQ(readError(valid), "");
+}
+
+TEST(ProjectionSetting, anUnknownLaplacianListsTheValidOnes)
+{
+    const std::string message = errorOf("radius: {numberDensity: 2.1, laplacian: 2.1}\n"
+                                        "surfaceDetection: {type: numberDensity, beta: 0.97}\n"
+                                        "gradient: symmetric\npressureLaplacian: projection\n");
+    EXPECT_NE(message.find("system/mpsSchemes:4"), std::string::npos) << message;
+    EXPECT_NE(message.find("standard higherOrder divergenceOfGradient"), std::string::npos)
+        << message;
+}
+} // namespace
