@@ -25,13 +25,24 @@ void PressurePoissonSystem::setUnknowns(const std::vector<char>& isUnknown)
 
 void PressurePoissonSystem::assemble(const Particles& particles, const NeighbourList& neighbours,
                                      const std::vector<Scalar>& source,
-                                     const MpsParameters& parameters, PressureLaplacian kind)
+                                     const MpsParameters& parameters, PressureLaplacian kind,
+                                     Scalar projectionStabilization)
 {
     if (kind == PressureLaplacian::divergenceOfGradient)
     {
-        assembleDivergenceOfGradient(particles, neighbours, source, parameters);
+        assembleDivergenceOfGradient(particles, neighbours, source, parameters,
+                                     projectionStabilization);
         return;
     }
+    assemblePairLaplacian(particles, neighbours, source, parameters, kind);
+}
+
+void PressurePoissonSystem::assemblePairLaplacian(const Particles& particles,
+                                                  const NeighbourList& neighbours,
+                                                  const std::vector<Scalar>& source,
+                                                  const MpsParameters& parameters,
+                                                  PressureLaplacian kind)
+{
     const std::size_t m = particleOf_.size();
     const Scalar re = parameters.reLaplacian;
     const LaplacianCoefficient coefficient = laplacianCoefficient(kind, parameters);

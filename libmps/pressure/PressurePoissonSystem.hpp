@@ -34,9 +34,11 @@ public:
     void setUnknowns(const std::vector<char>& isUnknown);
 
     //- Assembles A and b; source[i] is the right-hand side of particle i (only unknowns used).
+    //  projectionStabilization: divergenceOfGradient only (divergenceOfGradient.hpp).
     void assemble(const Particles& particles, const NeighbourList& neighbours,
                   const std::vector<Scalar>& source, const MpsParameters& parameters,
-                  PressureLaplacian kind = PressureLaplacian::standard);
+                  PressureLaplacian kind = PressureLaplacian::standard,
+                  Scalar projectionStabilization = 0);
 
     const SparseMatrix& matrix() const { return matrix_; }
     const Eigen::VectorXd& rhs() const { return rhs_; }
@@ -51,10 +53,14 @@ public:
     void scatter(const Eigen::VectorXd& x, std::vector<Scalar>& pressure) const;
 
 private:
-    //- A = G^T G (divergenceOfGradient.cpp).
+    //- A from the pair coefficients of a standard or higherOrder Laplacian.
+    void assemblePairLaplacian(const Particles& particles, const NeighbourList& neighbours,
+                               const std::vector<Scalar>& source, const MpsParameters& parameters,
+                               PressureLaplacian kind);
+    //- A = G^T G + stabilization A_standard (divergenceOfGradient.cpp).
     void assembleDivergenceOfGradient(const Particles& particles, const NeighbourList& neighbours,
                                       const std::vector<Scalar>& source,
-                                      const MpsParameters& parameters);
+                                      const MpsParameters& parameters, Scalar stabilization);
 
     std::vector<std::int32_t> unknownOf_;
     std::vector<std::uint32_t> particleOf_;

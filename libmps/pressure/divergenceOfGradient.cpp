@@ -160,19 +160,31 @@ SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& nei
 void PressurePoissonSystem::assembleDivergenceOfGradient(const Particles& particles,
                                                          const NeighbourList& neighbours,
                                                          const std::vector<Scalar>& source,
-                                                         const MpsParameters& parameters)
+                                                         const MpsParameters& parameters,
+                                                         Scalar stabilization)
 {
     std::vector<std::int32_t> empty;
     const SparseMatrix g =
         gradientMatrix(particles, neighbours, unknownOf_, unknownCount(), parameters, &empty);
-    // Eigen sorts the columns of a sparse product's rows, as the solvers expect.
-    matrix_ = SparseMatrix(g.transpose()) * g;
+    // Eigen sorts the columns of a sparse product's rows (and of a sum's), as the solvers expect.
+    SparseMatrix gtg = SparseMatrix(g.transpose()) * g;
+    if (stabilization > 0)
+    {
+        assemblePairLaplacian(particles, neighbours, source, parameters,
+                              PressureLaplacian::standard);
+        matrix_ = gtg + stabilization * matrix_;
+    }
+    else
+    {
+        matrix_ = std::move(gtg);
+    }
     rhs_.resize(static_cast<Eigen::Index>(unknownCount()));
     parallelFor(unknownCount(), [&](std::size_t k)
                 { rhs_[static_cast<Eigen::Index>(k)] = source[particleOf_[k]]; });
     for (const std::int32_t k : empty)
     {
-        rhs_[k] = 0; // acts on no fluid particle: P = 0
+        rhs_[k] = 0; // acts on no fluid particle: P = 0 (without stabilization)
     }
 }
+
 } // namespace mps

@@ -24,6 +24,15 @@
 //  does work of its own: only gamma = 0 carries the bound; shifting and collisions are separate
 //  stages.
 //
+//  G does not see a pressure that alternates from particle to particle (on a lattice, P_j and
+//  P_-j cancel in the pair sum), so A is nearly singular: on the 3D dam break at L/10 PCG
+//  stops at 2000 iterations a step. `projectionStabilization: eps` adds eps times the standard
+//  Laplacian's matrix S (PressurePoissonSystem.hpp), which damps that mode:
+//      A = G^T G + eps S.
+//  S is symmetric positive semi-definite, so the bound holds for any eps >= 0: the correction
+//  takes out (dt/rho)^2 (|G P|^2 + 2 eps P.S P) of |u*|^2. The divergence it leaves,
+//  D u = -(dt/rho) eps S P, is small where P is smooth (eps = 0: none).
+//
 //  What the projection needs of the rest of the scheme (SchemeSettings refuses the others):
 //  gradient symmetric (the correction must use G), sourceTerm mixed, negativePressure keep
 //  (clipping P changes G P), wallPressure zeroFlux and dummyPressure none (the dummies carry

@@ -55,6 +55,9 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         Check<double>{[](const double& t) { return t >= 0 && t <= 1; }, "a time in [0, 1] s"});
     s.clipNegativePressure =
         dict.getWordOrDefault("negativePressure", "keep", {"keep", "clip"}) == "clip";
+    s.projectionStabilization = dict.getOrDefault<double>(
+        "projectionStabilization", 0.0,
+        Check<double>{[](const double& e) { return e >= 0 && e <= 10; }, "a number in [0, 10]"});
     s.checkProjection(dict);
     if (const auto collision = dict.optionalSubDict("collision"))
     {
@@ -88,6 +91,12 @@ void SchemeSettings::checkProjection(const Dictionary& dict) const
 {
     if (!isProjection())
     {
+        if (dict.found("projectionStabilization"))
+        {
+            dict.error("projectionStabilization",
+                       "applies to pressureLaplacian divergenceOfGradient only, not " +
+                           pressureLaplacian);
+        }
         return;
     }
     const auto require = [&](bool met, const std::string& what)
@@ -143,7 +152,9 @@ std::string SchemeSettings::summary() const
     text += format("    sourceTerm        %s", sourceTerm.c_str());
     text += sourceTerm == "mixed" ? format(", gamma %.3g", mixedGamma) : std::string();
     text += format(", relaxation %.3g\n", sourceRelaxation);
-    text += format("    pressureLaplacian %s\n", pressureLaplacian.c_str());
+    text += format("    pressureLaplacian %s", pressureLaplacian.c_str());
+    text += isProjection() ? format(", stabilization %.3g\n", projectionStabilization)
+                           : std::string("\n");
     text += format("    wallPressure      %s\n",
                    wallPressureNames()[static_cast<std::size_t>(wallPressure)].c_str());
     text += format("    dummyPressure     %s\n",

@@ -13,6 +13,7 @@
 //      sourceTerm: numberDensity  # numberDensity | mixed | higherOrder | errorCompensating
 //      pressureLaplacian: standard  # standard | higherOrder (HL, higherOrderLaplacian.hpp)
 //                                   # | divergenceOfGradient (pressure/divergenceOfGradient.hpp)
+//      projectionStabilization: 0   # divergenceOfGradient: share of the standard Laplacian
 //      wallPressure: zeroFlux   # zeroFlux | hydrostatic (pressure/wallPressure.hpp)
 //      dummyPressure: none      # none | nearestWall (boundary/dummyPressure.hpp)
 //      surfaceDetection:
@@ -49,6 +50,9 @@ struct SchemeSettings
     Scalar sourceRelaxation = 1; // scales the source term
     Scalar mixedGamma = 0.01;    // density-error weight of the mixed source term
     std::string pressureLaplacian = "standard";
+    //- divergenceOfGradient: A = G^T G + this times the standard Laplacian's matrix, which
+    //  damps the pressure's checkerboard that G does not see (pressure/divergenceOfGradient.hpp).
+    Scalar projectionStabilization = 0;
     WallPressure wallPressure = WallPressure::zeroFlux;
     DummyPressure dummyPressure = DummyPressure::none;
     std::string surfaceDetection = "numberDensity";

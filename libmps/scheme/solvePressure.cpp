@@ -55,7 +55,8 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     report.groundedGroups =
         groundIsolatedGroups(particles, neighbours_, parameters_.reLaplacian, isUnknown_);
     system_.setUnknowns(isUnknown_);
-    system_.assemble(particles, neighbours_, source_, parameters_, laplacianKind);
+    system_.assemble(particles, neighbours_, source_, parameters_, laplacianKind,
+                     schemes_.projectionStabilization);
     report.unknowns = system_.unknownCount();
     system_.gather(particles.pressure, pressureUnknowns_);
     if (solver_->wantsUnknownIds())

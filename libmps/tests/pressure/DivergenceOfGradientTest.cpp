@@ -3,8 +3,9 @@
 //  block of fluid over a wall and two dummy layers, with a random u*, the matrix is the
 //  divergence of the gradient as the operators compute them, the corrected velocity has zero
 //  MPS divergence at every unknown, and the correction takes out exactly |u* - u|^2 of kinetic
-//  energy (an orthogonal projection). The standard Laplacian leaves a divergence: the check
-//  can fail.
+//  energy (an orthogonal projection). With the stabilization eps S, the divergence left and the
+//  energy taken out beyond |u* - u|^2 are exactly -(dt/rho) eps S P and 2 eps (dt/rho)^2 P.S P.
+//  The standard Laplacian leaves a divergence: the check can fail.
 #include "boundary/surfaceDetection.hpp"
 #include "kernel/ReferenceValues.hpp"
 #include "neighbour/CellList.hpp"
@@ -93,6 +94,19 @@ struct Tank
                                      mps::GradientVariant::symmetric, true);
     }
 
+    //- The unknowns of the system that no fluid particle reaches (gradientMatrix).
+    std::vector<std::int32_t> emptyColumns(const mps::PressurePoissonSystem& system) const
+    {
+        std::vector<std::int32_t> unknownOf(particles.size()), empty;
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            unknownOf[i] = system.unknownOf(i);
+        }
+        mps::gradientMatrix(particles, neighbours, unknownOf, system.unknownCount(), parameters,
+                            &empty);
+        return empty;
+    }
+
     //- The largest |<div u>| over the unknowns.
     double largestDivergence(const std::vector<mps::Vector>& u) const
     {
@@ -110,10 +124,11 @@ struct Tank
     }
 
     //- Solves the system of the given Laplacian and corrects u*: the corrected velocities.
-    std::vector<mps::Vector> corrected(mps::PressureLaplacian kind, mps::PressurePoissonSystem& system)
+    std::vector<mps::Vector> corrected(mps::PressureLaplacian kind, mps::PressurePoissonSystem& system,
+                                       double stabilization = 0)
     {
         system.setUnknowns(unknown);
-        system.assemble(particles, neighbours, source, parameters, kind);
+        system.assemble(particles, neighbours, source, parameters, kind, stabilization);
         Eigen::ConjugateGradient<mps::SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
         cg.setTolerance(1e-14);
         cg.setMaxIterations(20000);
@@ -158,16 +173,7 @@ TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem
         gp[f] = tank.gradient(f);
     }
     const Eigen::VectorXd ap = a * p;
-    std::vector<std::int32_t> empty;
-    mps::gradientMatrix(tank.particles, tank.neighbours, [&]
-    {
-        std::vector<std::int32_t> of(tank.particles.size());
-        for (std::size_t i = 0; i < of.size(); ++i)
-        {
-            of[i] = system.unknownOf(i);
-        }
-        return of;
-    }(), system.unknownCount(), tank.parameters, &empty);
+    const std::vector<std::int32_t> empty = tank.emptyColumns(system);
     ASSERT_GT(empty.size(), 0u); // the floor's outer ring
     const double scale = ap.cwiseAbs().maxCoeff();
     std::size_t checked = 0;
@@ -219,6 +225,56 @@ TEST(DivergenceOfGradient, correctsToZeroDivergenceByAnOrthogonalProjection)
             EXPECT_EQ(tank.particles.pressure[i], 0.0) << "wall particle " << i;
         }
     }
+}
+
+TEST(DivergenceOfGradient, theStabilizedProjectionTakesOutMoreThanItsCorrection)
+{
+    Tank tank;
+    const std::vector<mps::Vector> uStar = tank.particles.velocity;
+    const double eps = 0.1;
+    mps::PressurePoissonSystem system, standard;
+    const std::vector<mps::Vector> u =
+        tank.corrected(mps::PressureLaplacian::divergenceOfGradient, system, eps);
+    standard.setUnknowns(tank.unknown);
+    standard.assemble(tank.particles, tank.neighbours, tank.source, tank.parameters);
+    Eigen::VectorXd p;
+    system.gather(tank.particles.pressure, p);
+    const Eigen::VectorXd sp = standard.matrix() * p;
+
+    double kineticStar = 0, kinetic = 0, removed = 0;
+    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
+    {
+        kineticStar += uStar[f].squaredNorm();
+        kinetic += u[f].squaredNorm();
+        removed += (uStar[f] - u[f]).squaredNorm();
+    }
+    double stabilizing = 2 * eps * (dt / rho) * (dt / rho) * p.dot(sp);
+    EXPECT_GT(stabilizing, 1e-3 * removed); // the term is there, and positive
+    // The rows of the unknowns no fluid reaches (a 1 on the diagonal, gradientMatrix) are a
+    // positive semi-definite part of A too: with eps S they carry a pressure, and take out
+    // 2 (dt/rho)^2 P_k^2 each.
+    for (const std::int32_t k : tank.emptyColumns(system))
+    {
+        stabilizing += 2 * (dt / rho) * (dt / rho) * p[k] * p[k];
+    }
+    EXPECT_NEAR(kineticStar - kinetic, removed + stabilizing, 1e-9 * kineticStar);
+
+    // The divergence left is -(dt/rho) eps S P, unknown by unknown (the floor's outer ring
+    // included: no fluid reaches it, and its S row is its own).
+    double largest = 0;
+    for (std::size_t k = 0; k < system.unknownCount(); ++k)
+    {
+        const std::size_t i = system.particleOf(k);
+        const double left =
+            mps::divergence(i, tank.particles.position, u, tank.neighbours[i], tank.parameters);
+        const double expected = -(dt / rho) * eps * sp[static_cast<Eigen::Index>(k)];
+        if (tank.particles.type[i] == mps::ParticleType::fluid)
+        {
+            EXPECT_NEAR(left, expected, 1e-9 * tank.largestDivergence(uStar)) << "unknown " << k;
+        }
+        largest = std::max(largest, std::abs(left));
+    }
+    EXPECT_LT(largest, 0.5 * tank.largestDivergence(uStar));
 }
 
 TEST(DivergenceOfGradient, theStandardLaplacianLeavesADivergence)
