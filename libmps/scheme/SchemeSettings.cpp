@@ -55,6 +55,7 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         Check<double>{[](const double& t) { return t >= 0 && t <= 1; }, "a time in [0, 1] s"});
     s.clipNegativePressure =
         dict.getWordOrDefault("negativePressure", "keep", {"keep", "clip"}) == "clip";
+    // Read whatever the Laplacian, as mixedGamma is, so switching needs no other edit.
     s.projectionStabilization = dict.getOrDefault<double>(
         "projectionStabilization", 0.0,
         Check<double>{[](const double& e) { return e >= 0 && e <= 10; }, "a number in [0, 10]"});
@@ -91,12 +92,6 @@ void SchemeSettings::checkProjection(const Dictionary& dict) const
 {
     if (!isProjection())
     {
-        if (dict.found("projectionStabilization"))
-        {
-            dict.error("projectionStabilization",
-                       "applies to pressureLaplacian divergenceOfGradient only, not " +
-                           pressureLaplacian);
-        }
         return;
     }
     const auto require = [&](bool met, const std::string& what)

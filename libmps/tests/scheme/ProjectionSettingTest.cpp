@@ -53,6 +53,19 @@ TEST(ProjectionSetting, readsWithTheSymmetricGradientAndTheMixedSource)
                      .dummiesCarryPressure());
 }
 
+TEST(ProjectionSetting, stabilizationIsReadAndChecked)
+{
+    EXPECT_EQ(read(valid).projectionStabilization, 0.0);
+    const mps::SchemeSettings schemes = read(valid + "projectionStabilization: 0.1\n");
+    EXPECT_EQ(schemes.projectionStabilization, 0.1);
+    EXPECT_NE(schemes.summary().find("divergenceOfGradient, stabilization 0.1"),
+              std::string::npos)
+        << schemes.summary();
+    const std::string message = readError(valid + "projectionStabilization: -1\n");
+    EXPECT_NE(message.find("system/mpsSchemes:7"), std::string::npos) << message;
+    EXPECT_NE(message.find("[0, 10]"), std::string::npos) << message;
+}
+
 TEST(ProjectionSetting, refusesWhatWouldBreakTheProjection)
 {
     const std::vector<std::pair<std::string, std::string>> cases{
