@@ -26,12 +26,11 @@ void PressurePoissonSystem::setUnknowns(const std::vector<char>& isUnknown)
 void PressurePoissonSystem::assemble(const Particles& particles, const NeighbourList& neighbours,
                                      const std::vector<Scalar>& source,
                                      const MpsParameters& parameters, PressureLaplacian kind,
-                                     Scalar projectionStabilization)
+                                     const ProjectionSettings& projection)
 {
     if (kind == PressureLaplacian::divergenceOfGradient)
     {
-        assembleDivergenceOfGradient(particles, neighbours, source, parameters,
-                                     projectionStabilization);
+        assembleDivergenceOfGradient(particles, neighbours, source, parameters, projection);
         return;
     }
     assemblePairLaplacian(particles, neighbours, source, parameters, kind);

@@ -16,6 +16,7 @@
 #include "neighbour/NeighbourList.hpp"
 #include "operators/MpsParameters.hpp"
 #include "operators/higherOrderLaplacian.hpp"
+#include "operators/pressureGradient.hpp"
 #include "particles/Particles.hpp"
 
 #include <Eigen/SparseCore>
@@ -27,18 +28,35 @@ namespace mps
 {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
+//- `pressureLaplacian: divergenceOfGradient` (divergenceOfGradient.hpp): the gradient G is
+//  built from, the share eps of the standard Laplacian, and the factor of G^T u* in b
+//  (rho/dt times the source's relaxation).
+struct ProjectionSettings
+{
+    GradientVariant gradient = GradientVariant::symmetric;
+    Scalar stabilization = 0;
+    Scalar velocityFactor = 0;
+};
+
 class PressurePoissonSystem
 {
 public:
     //- Numbers the unknowns: particles with isUnknown[i] != 0.
     void setUnknowns(const std::vector<char>& isUnknown);
 
-    //- Assembles A and b; source[i] is the right-hand side of particle i (only unknowns used).
-    //  projectionStabilization: divergenceOfGradient only (divergenceOfGradient.hpp).
+    //- Assembles A and b; source[i] is the right-hand side of particle i (only unknowns used;
+    //  divergenceOfGradient adds velocityFactor G^T u* to it).
     void assemble(const Particles& particles, const NeighbourList& neighbours,
                   const std::vector<Scalar>& source, const MpsParameters& parameters,
                   PressureLaplacian kind = PressureLaplacian::standard,
-                  Scalar projectionStabilization = 0);
+                  const ProjectionSettings& projection = {});
+
+    //- divergenceOfGradient: u_f -= factor (G P)_f for every fluid particle f, with the G of the
+    //  last assembly and the unknowns' pressures P.
+    void projectionCorrection(const Eigen::VectorXd& pressure, int dimension, Scalar factor,
+                              std::vector<Vector>& velocity) const;
+    //- divergenceOfGradient: the G of the last assembly (divergenceOfGradient.hpp).
+    const SparseMatrix& projectionGradient() const { return gradient_; }
 
     const SparseMatrix& matrix() const { return matrix_; }
     const Eigen::VectorXd& rhs() const { return rhs_; }
@@ -60,11 +78,14 @@ private:
     //- A = G^T G + stabilization A_standard (divergenceOfGradient.cpp).
     void assembleDivergenceOfGradient(const Particles& particles, const NeighbourList& neighbours,
                                       const std::vector<Scalar>& source,
-                                      const MpsParameters& parameters, Scalar stabilization);
+                                      const MpsParameters& parameters,
+                                      const ProjectionSettings& projection);
 
     std::vector<std::int32_t> unknownOf_;
     std::vector<std::uint32_t> particleOf_;
     SparseMatrix matrix_;
     Eigen::VectorXd rhs_;
+    SparseMatrix gradient_;                 // divergenceOfGradient: G
+    std::vector<std::uint32_t> fluidOfRow_; // G's rows d a .. d a + d - 1: fluid particle a
 };
 } // namespace mps

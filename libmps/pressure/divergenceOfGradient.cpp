@@ -3,6 +3,9 @@
 
 #include "core/Parallel.hpp"
 #include "kernel/weight.hpp"
+#include "operators/correctedPressureGradient.hpp"
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <utility>
@@ -24,33 +27,75 @@ struct Entry
     Vector coefficient;
 };
 
-//- Row f of G as (unknown, coefficient vector) pairs sorted by unknown: c g_fj for each unknown
-//  neighbour j, and c sum_j g_fj on f's own column if f is an unknown.
-void gradientRow(std::size_t f, const Particles& particles, std::span<const Neighbour> neighbours,
-                 const std::vector<std::int32_t>& unknownOf, const MpsParameters& parameters,
-                 std::vector<Entry>& row)
+//- The pair vectors a_j of row f, (G P)_f = sum_j a_j (P_j +- P_f): for symmetric
+//  c w r_fj / |r_fj|^2 over every neighbour (dummies at P = 0); for corrected
+//  C_f^-1 / n0 w r_fj / |r_fj|^2 over the fluid and wall neighbours, or the plain d/n0 where C_f
+//  is nearly singular (correctedPressureGradient.hpp, there with eq. 7, which is not linear).
+void pairVectors(std::size_t f, const Particles& particles, std::span<const Neighbour> neighbours,
+                 const MpsParameters& parameters, GradientVariant variant,
+                 std::vector<std::pair<std::uint32_t, Vector>>& pairs)
 {
     const Scalar re = parameters.reGradient;
-    const Scalar c = parameters.dimension / parameters.reference.n0Gradient;
+    const Scalar n0 = parameters.reference.n0Gradient;
     const Vector xf = particles.position[f];
-    row.clear();
-    Vector self = Vector::Zero();
+    pairs.clear();
+    Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
     for (const Neighbour& nb : neighbours)
     {
-        if (!inGradient(nb, re))
+        const bool dummy = particles.type[nb.j] == ParticleType::dummy;
+        if (!inGradient(nb, re) || (variant == GradientVariant::corrected && dummy))
         {
             continue;
         }
-        const Vector g = c * weight(nb.r, re) / (nb.r * nb.r) * (particles.position[nb.j] - xf);
-        self += g;
-        if (unknownOf[nb.j] >= 0)
+        const Vector r = particles.position[nb.j] - xf;
+        const Vector a = weight(nb.r, re) / (nb.r * nb.r) * r;
+        moment += a * r.transpose();
+        pairs.emplace_back(nb.j, a);
+    }
+    Eigen::Matrix3d scale = Eigen::Matrix3d::Identity() * (parameters.dimension / n0);
+    if (variant == GradientVariant::corrected)
+    {
+        moment /= n0;
+        if (parameters.dimension == 2)
         {
-            row.push_back({unknownOf[nb.j], g});
+            moment(2, 2) = 1;
+        }
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+        eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
+        if (eigen.eigenvalues().minCoeff() >=
+            correctedGradientMinEigenvalueRatio / parameters.dimension)
+        {
+            scale = moment.inverse() / n0;
+        }
+    }
+    for (auto& pair : pairs)
+    {
+        pair.second = scale * pair.second;
+    }
+}
+
+//- Row f of G as (unknown, coefficient vector) pairs sorted by unknown: a_j for each unknown
+//  neighbour j, and on f's own column (if f is an unknown) +sum_j a_j (symmetric, the sum
+//  form of eq. 8) or -sum_j a_j (corrected, the difference form).
+void gradientRow(std::size_t f, const Particles& particles, std::span<const Neighbour> neighbours,
+                 const std::vector<std::int32_t>& unknownOf, const MpsParameters& parameters,
+                 GradientVariant variant, std::vector<Entry>& row)
+{
+    thread_local std::vector<std::pair<std::uint32_t, Vector>> pairs;
+    pairVectors(f, particles, neighbours, parameters, variant, pairs);
+    row.clear();
+    Vector self = Vector::Zero();
+    for (const auto& [j, a] : pairs)
+    {
+        self += a;
+        if (unknownOf[j] >= 0)
+        {
+            row.push_back({unknownOf[j], a});
         }
     }
     if (unknownOf[f] >= 0)
     {
-        row.push_back({unknownOf[f], self});
+        row.push_back({unknownOf[f], variant == GradientVariant::symmetric ? self : Vector(-self)});
     }
     std::sort(row.begin(), row.end(),
               [](const Entry& a, const Entry& b) { return a.column < b.column; });
@@ -68,8 +113,9 @@ bool reachedByFluid(std::size_t i, const Particles& particles,
 
 SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& neighbours,
                             const std::vector<std::int32_t>& unknownOf, std::size_t unknowns,
-                            const MpsParameters& parameters,
-                            std::vector<std::int32_t>* emptyColumns)
+                            const MpsParameters& parameters, GradientVariant variant,
+                            std::vector<std::int32_t>* emptyColumns,
+                            std::vector<std::uint32_t>* fluidOfRow)
 {
     const int d = parameters.dimension;
     std::vector<std::uint32_t> fluid;
@@ -112,7 +158,9 @@ SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& nei
         int count = unknownOf[f] >= 0;
         for (const Neighbour& nb : neighbours[f])
         {
-            count += inGradient(nb, parameters.reGradient) && unknownOf[nb.j] >= 0;
+            count += inGradient(nb, parameters.reGradient) && unknownOf[nb.j] >= 0 &&
+                     (variant == GradientVariant::symmetric ||
+                      particles.type[nb.j] != ParticleType::dummy);
         }
         for (int axis = 0; axis < d; ++axis)
         {
@@ -134,7 +182,7 @@ SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& nei
     parallelFor(fluid.size(), [&](std::size_t a)
     {
         thread_local std::vector<Entry> row;
-        gradientRow(fluid[a], particles, neighbours[fluid[a]], unknownOf, parameters, row);
+        gradientRow(fluid[a], particles, neighbours[fluid[a]], unknownOf, parameters, variant, row);
         for (int axis = 0; axis < d; ++axis)
         {
             int next = outer[static_cast<std::size_t>(d) * a + axis];
@@ -154,6 +202,10 @@ SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& nei
     {
         *emptyColumns = std::move(empty);
     }
+    if (fluidOfRow)
+    {
+        *fluidOfRow = std::move(fluid);
+    }
     return g;
 }
 
@@ -161,30 +213,57 @@ void PressurePoissonSystem::assembleDivergenceOfGradient(const Particles& partic
                                                          const NeighbourList& neighbours,
                                                          const std::vector<Scalar>& source,
                                                          const MpsParameters& parameters,
-                                                         Scalar stabilization)
+                                                         const ProjectionSettings& projection)
 {
     std::vector<std::int32_t> empty;
-    const SparseMatrix g =
-        gradientMatrix(particles, neighbours, unknownOf_, unknownCount(), parameters, &empty);
+    gradient_ = gradientMatrix(particles, neighbours, unknownOf_, unknownCount(), parameters,
+                               projection.gradient, &empty, &fluidOfRow_);
     // Eigen sorts the columns of a sparse product's rows (and of a sum's), as the solvers expect.
-    SparseMatrix gtg = SparseMatrix(g.transpose()) * g;
-    if (stabilization > 0)
+    SparseMatrix gtg = SparseMatrix(gradient_.transpose()) * gradient_;
+    if (projection.stabilization > 0)
     {
         assemblePairLaplacian(particles, neighbours, source, parameters,
                               PressureLaplacian::standard);
-        matrix_ = gtg + stabilization * matrix_;
+        matrix_ = gtg + projection.stabilization * matrix_;
     }
     else
     {
         matrix_ = std::move(gtg);
     }
-    rhs_.resize(static_cast<Eigen::Index>(unknownCount()));
+    // b = source + (rho/dt) G^T u*: G^T u* = -D u*, the divergence whose transpose G is.
+    const int d = parameters.dimension;
+    Eigen::VectorXd velocity(gradient_.rows());
+    velocity.setZero();
+    parallelFor(fluidOfRow_.size(), [&](std::size_t a)
+    {
+        for (int axis = 0; axis < d; ++axis)
+        {
+            velocity[static_cast<Eigen::Index>(d * a + axis)] =
+                particles.velocity[fluidOfRow_[a]][axis];
+        }
+    });
+    rhs_ = projection.velocityFactor * (gradient_.transpose() * velocity);
     parallelFor(unknownCount(), [&](std::size_t k)
-                { rhs_[static_cast<Eigen::Index>(k)] = source[particleOf_[k]]; });
+                { rhs_[static_cast<Eigen::Index>(k)] += source[particleOf_[k]]; });
     for (const std::int32_t k : empty)
     {
         rhs_[k] = 0; // acts on no fluid particle: P = 0 (without stabilization)
     }
+}
+
+void PressurePoissonSystem::projectionCorrection(const Eigen::VectorXd& pressure,
+                                                 int dimension, Scalar factor,
+                                                 std::vector<Vector>& velocity) const
+{
+    const Eigen::VectorXd gp = gradient_ * pressure;
+    parallelFor(fluidOfRow_.size(), [&](std::size_t a)
+    {
+        for (int axis = 0; axis < dimension; ++axis)
+        {
+            velocity[fluidOfRow_[a]][axis] -=
+                factor * gp[static_cast<Eigen::Index>(dimension * a + axis)];
+        }
+    });
 }
 
 } // namespace mps

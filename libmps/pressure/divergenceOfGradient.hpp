@@ -33,10 +33,21 @@
 //  takes out (dt/rho)^2 (|G P|^2 + 2 eps P.S P) of |u*|^2. The divergence it leaves,
 //  D u = -(dt/rho) eps S P, is small where P is smooth (eps = 0: none).
 //
+//  Any G linear in P gives such a projection, with the divergence defined as -G^T. With
+//  `gradient: corrected` (and `correctedRepulsion: none`) G is the corrected fit,
+//      (G P)_f = C_f^-1 / n0 sum_j (P_j - P_f) w r_fj / |r_fj|^2   over fluid and wall j
+//  (correctedPressureGradient.hpp; the plain d/n0 where C_f is nearly singular, as eq. 7 is
+//  not linear), exact for a linear pressure, so hydrostatics holds wherever the particles sit;
+//  its divergence -G^T u = c sum_j (C_j^-1 u_j + C_i^-1 u_i) . w r_ij / |r_ij|^2 is a sum form
+//  (not divergence.hpp's). So that the two stay each other's transpose whatever the gradient,
+//  the assembly keeps G: b's velocity part is (rho/dt) G^T u* (the mixed source's density part
+//  is added, gamma of it), and the correction is u = u* - dt/rho G P with that G
+//  (PressurePoissonSystem::projectionCorrection).
+//
 //  What the projection needs of the rest of the scheme (SchemeSettings refuses the others):
-//  gradient symmetric (the correction must use G), sourceTerm mixed, negativePressure keep
-//  (clipping P changes G P), wallPressure zeroFlux and dummyPressure none (the dummies carry
-//  P = 0 in both operators).
+//  gradient symmetric or corrected, sourceTerm mixed, negativePressure keep (clipping P
+//  changes G P), wallPressure zeroFlux (the walls' zero velocity in u*) and dummyPressure none
+//  (the dummies carry P = 0).
 //
 //  An unknown that no fluid particle reaches within re_grad (a wall particle further out, in
 //  reach of the Laplacian radius only) has an empty column of G and acts on nothing: its row
@@ -54,8 +65,10 @@ namespace mps
 //- G: d rows a fluid particle (in particle order, x then y then z), one column an unknown
 //  (unknownOf[j] >= 0), then one row for each unknown that no fluid particle reaches, with a
 //  single 1 on its column so that A = G^T G stays definite (emptyColumns lists those unknowns).
+//  variant: symmetric or corrected. fluidOfRow: the fluid particle of each d rows.
 SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& neighbours,
                             const std::vector<std::int32_t>& unknownOf, std::size_t unknowns,
-                            const MpsParameters& parameters,
-                            std::vector<std::int32_t>* emptyColumns = nullptr);
+                            const MpsParameters& parameters, GradientVariant variant,
+                            std::vector<std::int32_t>* emptyColumns = nullptr,
+                            std::vector<std::uint32_t>* fluidOfRow = nullptr);
 } // namespace mps

@@ -101,9 +101,12 @@ void SchemeSettings::checkProjection(const Dictionary& dict) const
             dict.error("pressureLaplacian", "divergenceOfGradient needs " + what);
         }
     };
-    require(gradient == GradientVariant::symmetric,
-            std::string("gradient symmetric (the transpose of the divergence), not ") +
-                name(gradient));
+    require(gradient == GradientVariant::symmetric || gradient == GradientVariant::corrected,
+            std::string("gradient symmetric or corrected (a linear G over the walls too), "
+                        "not ") + name(gradient));
+    require(gradient != GradientVariant::corrected ||
+                correctedRepulsion == CorrectedRepulsion::none,
+            "correctedRepulsion none with gradient corrected (G is the fit alone)");
     require(sourceTerm == "mixed",
             "sourceTerm mixed (the velocity divergence), not " + sourceTerm);
     require(!clipNegativePressure, "negativePressure keep (clipping breaks the projection)");
@@ -116,11 +119,6 @@ void SchemeSettings::checkProjection(const Dictionary& dict) const
 bool SchemeSettings::isProjection() const
 {
     return mps::pressureLaplacian(pressureLaplacian) == PressureLaplacian::divergenceOfGradient;
-}
-
-bool SchemeSettings::dummiesCarryPressure() const
-{
-    return dummyPressure == DummyPressure::nearestWall || isProjection();
 }
 
 SourceTermSettings SchemeSettings::sourceTermSettings() const

@@ -77,9 +77,7 @@ struct SchemeSettings
     SourceTermSettings sourceTermSettings() const;
     //- pressureLaplacian divergenceOfGradient: the PPE is the exact projection.
     bool isProjection() const;
-    //- Whether the pair sums of eq. (7) and (8) take the dummies' pressure (dummyPressure
-    //  nearestWall), or their P = 0 (the projection: its gradient is the divergence's transpose).
-    bool dummiesCarryPressure() const;
+
     SurfaceDetectionSettings surfaceDetectionSettings() const;
     //- One line per choice, for the solver's header.
     std::string summary() const;

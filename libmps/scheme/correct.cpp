@@ -11,18 +11,29 @@ namespace mps
 void SemiImplicitStep::correct(Particles& particles, Scalar dt)
 {
     const std::size_t n = particles.size();
-    parallelFor(n, [&](std::size_t i)
+    if (schemes_.isProjection())
     {
-        if (isFluid_[i])
+        // The G the pressure equation was built from (pressure/divergenceOfGradient.hpp).
+        velocityWork_ = particles.velocity;
+        system_.projectionCorrection(pressureUnknowns_, parameters_.dimension,
+                                     dt / parameters_.rho, velocityWork_);
+    }
+    else
+    {
+        parallelFor(n, [&](std::size_t i)
         {
-            velocityWork_[i] = particles.velocity[i] -
-                               dt / parameters_.rho *
-                                   pressureGradient(i, particles, neighbours_[i], parameters_,
-                                                    schemes_.gradient,
-                                                    schemes_.dummiesCarryPressure(),
-                                                    schemes_.correctedRepulsion);
-        }
-    });
+            if (isFluid_[i])
+            {
+                velocityWork_[i] = particles.velocity[i] -
+                                   dt / parameters_.rho *
+                                       pressureGradient(i, particles, neighbours_[i], parameters_,
+                                                        schemes_.gradient,
+                                                        schemes_.dummyPressure ==
+                                                            DummyPressure::nearestWall,
+                                                        schemes_.correctedRepulsion);
+            }
+        });
+    }
     parallelFor(n, [&](std::size_t i)
     {
         if (isFluid_[i])

@@ -47,6 +47,15 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
         addHydrostaticWallFlux(particles, neighbours_, isUnknown_, parameters_,
                                laplacianCoefficient(laplacianKind, parameters_), source_);
     }
+    else if (schemes_.isProjection())
+    {
+        // The density part of the mixed source here; the velocity part, (rho/dt) G^T u*, comes
+        // with G in the assembly (pressure/divergenceOfGradient.hpp).
+        const SourceTermSettings settings{SourceTerm::numberDensity, 0,
+                                          schemes_.sourceRelaxation * schemes_.mixedGamma};
+        pressurePoissonSource(settings, particles, neighbours_, isUnknown_, parameters_, dt,
+                              source_);
+    }
     else
     {
         pressurePoissonSource(schemes_.sourceTermSettings(), particles, neighbours_,
@@ -56,7 +65,8 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
         groundIsolatedGroups(particles, neighbours_, parameters_.reLaplacian, isUnknown_);
     system_.setUnknowns(isUnknown_);
     system_.assemble(particles, neighbours_, source_, parameters_, laplacianKind,
-                     schemes_.projectionStabilization);
+                     {schemes_.gradient, schemes_.projectionStabilization,
+                      schemes_.sourceRelaxation * parameters_.rho / dt});
     report.unknowns = system_.unknownCount();
     system_.gather(particles.pressure, pressureUnknowns_);
     if (solver_->wantsUnknownIds())

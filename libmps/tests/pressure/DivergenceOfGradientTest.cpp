@@ -9,6 +9,7 @@
 #include "boundary/surfaceDetection.hpp"
 #include "kernel/ReferenceValues.hpp"
 #include "neighbour/CellList.hpp"
+#include "operators/correctedPressureGradient.hpp"
 #include "operators/divergence.hpp"
 #include "operators/numberDensity.hpp"
 #include "operators/pressureGradient.hpp"
@@ -103,7 +104,7 @@ struct Tank
             unknownOf[i] = system.unknownOf(i);
         }
         mps::gradientMatrix(particles, neighbours, unknownOf, system.unknownCount(), parameters,
-                            &empty);
+                            mps::GradientVariant::symmetric, &empty);
         return empty;
     }
 
@@ -123,12 +124,25 @@ struct Tank
         return largest;
     }
 
-    //- Solves the system of the given Laplacian and corrects u*: the corrected velocities.
-    std::vector<mps::Vector> corrected(mps::PressureLaplacian kind, mps::PressurePoissonSystem& system,
-                                       double stabilization = 0)
+    //- The projection's settings: gradient, eps, and b = (rho/dt) G^T u* (no density part).
+    static mps::ProjectionSettings projection(double eps, mps::GradientVariant variant =
+                                                               mps::GradientVariant::symmetric)
+    {
+        return {variant, eps, rho / dt};
+    }
+
+    void assemble(mps::PressurePoissonSystem& system, double eps,
+                  mps::GradientVariant variant = mps::GradientVariant::symmetric) const
     {
         system.setUnknowns(unknown);
-        system.assemble(particles, neighbours, source, parameters, kind, stabilization);
+        const std::vector<double> none(particles.size(), 0.0);
+        system.assemble(particles, neighbours, none, parameters,
+                        mps::PressureLaplacian::divergenceOfGradient, projection(eps, variant));
+    }
+
+    //- Solves A P = b to round-off and puts P on the particles.
+    Eigen::VectorXd solve(const mps::PressurePoissonSystem& system)
+    {
         Eigen::ConjugateGradient<mps::SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
         cg.setTolerance(1e-14);
         cg.setMaxIterations(20000);
@@ -136,11 +150,18 @@ struct Tank
         const Eigen::VectorXd p = cg.solve(system.rhs());
         std::fill(particles.pressure.begin(), particles.pressure.end(), 0.0);
         system.scatter(p, particles.pressure);
+        return p;
+    }
+
+    //- The projection: u = u* - dt/rho G P with the system's own G.
+    std::vector<mps::Vector> projected(mps::PressurePoissonSystem& system, double eps,
+                                       mps::GradientVariant variant =
+                                           mps::GradientVariant::symmetric)
+    {
+        assemble(system, eps, variant);
+        const Eigen::VectorXd p = solve(system);
         std::vector<mps::Vector> u = particles.velocity;
-        for (std::size_t f = 0; f < fluidCount(); ++f)
-        {
-            u[f] -= dt / rho * gradient(f);
-        }
+        system.projectionCorrection(p, 3, dt / rho, u);
         return u;
     }
 };
@@ -149,15 +170,21 @@ TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem
 {
     Tank tank;
     mps::PressurePoissonSystem system;
-    system.setUnknowns(tank.unknown);
-    system.assemble(tank.particles, tank.neighbours, tank.source, tank.parameters,
-                    mps::PressureLaplacian::divergenceOfGradient);
+    tank.assemble(system, 0);
     const mps::SparseMatrix& a = system.matrix();
     const mps::SparseMatrix transposed = a.transpose();
     EXPECT_LT((a - transposed).norm(), 1e-12 * a.norm());
+    // b = (rho/dt) G^T u* is the mixed source at gamma 0, -(rho/dt) <div u*>: D = -G^T.
+    for (std::size_t k = 0; k < system.unknownCount(); ++k)
+    {
+        const std::size_t i = system.particleOf(k);
+        EXPECT_NEAR(system.rhs()[static_cast<Eigen::Index>(k)], tank.source[i],
+                    1e-11 * system.rhs().cwiseAbs().maxCoeff())
+            << "unknown " << k;
+    }
 
-    // A random pressure P on the unknowns: A P must be -<div (G P)> (D = -G^T) on every
-    // unknown that a fluid particle reaches, and P itself on the others.
+    // A random pressure P on the unknowns: G P is eq. (8) with the dummies at P = 0, and A P
+    // is -<div (G P)> on every unknown that a fluid particle reaches, P itself on the others.
     std::mt19937 random(3);
     std::uniform_real_distribution<double> pressure(-100, 1000);
     Eigen::VectorXd p(static_cast<Eigen::Index>(system.unknownCount()));
@@ -168,9 +195,13 @@ TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem
     std::fill(tank.particles.pressure.begin(), tank.particles.pressure.end(), 0.0);
     system.scatter(p, tank.particles.pressure);
     std::vector<mps::Vector> gp(tank.particles.size(), mps::Vector::Zero());
+    system.projectionCorrection(p, 3, -1.0, gp);
     for (std::size_t f = 0; f < tank.fluidCount(); ++f)
     {
-        gp[f] = tank.gradient(f);
+        const mps::Vector expected = mps::pressureGradient(
+            f, tank.particles, tank.neighbours[f], tank.parameters,
+            mps::GradientVariant::symmetric, true);
+        EXPECT_LT((gp[f] - expected).norm(), 1e-11 * expected.norm()) << "fluid " << f;
     }
     const Eigen::VectorXd ap = a * p;
     const std::vector<std::int32_t> empty = tank.emptyColumns(system);
@@ -191,6 +222,74 @@ TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem
     EXPECT_GT(checked, 200u); // the interior fluid and the floor under it
 }
 
+TEST(DivergenceOfGradient, theCorrectedGradientIsTheFitAloneAndExactForALinearPressure)
+{
+    Tank tank;
+    // Every fluid and wall particle an unknown (no free surface), so that every pair partner
+    // carries the pressure below.
+    for (std::size_t i = 0; i < tank.particles.size(); ++i)
+    {
+        tank.unknown[i] = tank.particles.type[i] != mps::ParticleType::dummy;
+    }
+    mps::PressurePoissonSystem system;
+    tank.assemble(system, 0, mps::GradientVariant::corrected);
+    // P = 3 + 2000 x - 500 y + 9800 z: (G P)_f is correctedPressureGradient's fit and the
+    // exact gradient on every fluid particle (the corner ones too: C_f is well conditioned).
+    const mps::Vector slope(2000, -500, 9800);
+    Eigen::VectorXd p(static_cast<Eigen::Index>(system.unknownCount()));
+    for (std::size_t k = 0; k < system.unknownCount(); ++k)
+    {
+        p[static_cast<Eigen::Index>(k)] =
+            3 + slope.dot(tank.particles.position[system.particleOf(k)]);
+    }
+    std::fill(tank.particles.pressure.begin(), tank.particles.pressure.end(), 0.0);
+    system.scatter(p, tank.particles.pressure);
+    std::vector<mps::Vector> gp(tank.particles.size(), mps::Vector::Zero());
+    system.projectionCorrection(p, 3, -1.0, gp);
+    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
+    {
+        const mps::Vector fit = mps::correctedPressureGradient(
+            f, tank.particles, tank.neighbours[f], tank.parameters, mps::CorrectedFit::all,
+            mps::CorrectedRepulsion::none);
+        EXPECT_LT((gp[f] - fit).norm(), 1e-9 * slope.norm()) << "fluid " << f;
+        EXPECT_LT((gp[f] - slope).norm(), 1e-9 * slope.norm()) << "fluid " << f;
+    }
+}
+
+TEST(DivergenceOfGradient, theCorrectedProjectionIsOrthogonalToo)
+{
+    Tank tank;
+    const std::vector<mps::Vector> uStar = tank.particles.velocity;
+    mps::PressurePoissonSystem system;
+    const std::vector<mps::Vector> u =
+        tank.projected(system, 0, mps::GradientVariant::corrected);
+    // Its divergence is -G^T u (a sum form, not divergence.hpp's): zero to round-off.
+    const mps::SparseMatrix& g = system.projectionGradient();
+    Eigen::VectorXd star(g.rows()), after(g.rows());
+    star.setZero();
+    after.setZero();
+    for (std::size_t f = 0; f < tank.fluidCount(); ++f) // fluid rows in particle order
+    {
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            star[static_cast<Eigen::Index>(3 * f + axis)] = uStar[f][axis];
+            after[static_cast<Eigen::Index>(3 * f + axis)] = u[f][axis];
+        }
+    }
+    const double before = (g.transpose() * star).cwiseAbs().maxCoeff();
+    ASSERT_GT(before, 1.0);
+    EXPECT_LT((g.transpose() * after).cwiseAbs().maxCoeff(), 1e-9 * before);
+    double kineticStar = 0, kinetic = 0, removed = 0;
+    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
+    {
+        kineticStar += uStar[f].squaredNorm();
+        kinetic += u[f].squaredNorm();
+        removed += (uStar[f] - u[f]).squaredNorm();
+    }
+    EXPECT_GT(removed, 0.01 * kineticStar);
+    EXPECT_NEAR(kineticStar - kinetic, removed, 1e-9 * kineticStar);
+}
+
 TEST(DivergenceOfGradient, correctsToZeroDivergenceByAnOrthogonalProjection)
 {
     Tank tank;
@@ -199,8 +298,7 @@ TEST(DivergenceOfGradient, correctsToZeroDivergenceByAnOrthogonalProjection)
     ASSERT_GT(before, 1.0); // random velocities of 0.1 m/s over 0.01 m: about 10 per s
 
     mps::PressurePoissonSystem system;
-    const std::vector<mps::Vector> u =
-        tank.corrected(mps::PressureLaplacian::divergenceOfGradient, system);
+    const std::vector<mps::Vector> u = tank.projected(system, 0);
     // CG to 1e-14 of |b|: the divergence left is round-off.
     EXPECT_LT(tank.largestDivergence(u), 1e-9 * before);
 
@@ -233,8 +331,7 @@ TEST(DivergenceOfGradient, theStabilizedProjectionTakesOutMoreThanItsCorrection)
     const std::vector<mps::Vector> uStar = tank.particles.velocity;
     const double eps = 0.1;
     mps::PressurePoissonSystem system, standard;
-    const std::vector<mps::Vector> u =
-        tank.corrected(mps::PressureLaplacian::divergenceOfGradient, system, eps);
+    const std::vector<mps::Vector> u = tank.projected(system, eps);
     standard.setUnknowns(tank.unknown);
     standard.assemble(tank.particles, tank.neighbours, tank.source, tank.parameters);
     Eigen::VectorXd p;
@@ -282,7 +379,14 @@ TEST(DivergenceOfGradient, theStandardLaplacianLeavesADivergence)
     Tank tank;
     const double before = tank.largestDivergence(tank.particles.velocity);
     mps::PressurePoissonSystem system;
-    const std::vector<mps::Vector> u = tank.corrected(mps::PressureLaplacian::standard, system);
+    system.setUnknowns(tank.unknown);
+    system.assemble(tank.particles, tank.neighbours, tank.source, tank.parameters);
+    tank.solve(system);
+    std::vector<mps::Vector> u = tank.particles.velocity;
+    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
+    {
+        u[f] -= dt / rho * tank.gradient(f);
+    }
     // The approximate projection of MPS: the Laplacian model is not D G.
     EXPECT_GT(tank.largestDivergence(u), 0.05 * before);
 }

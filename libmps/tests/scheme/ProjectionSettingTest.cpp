@@ -41,16 +41,18 @@ TEST(ProjectionSetting, readsWithTheSymmetricGradientAndTheMixedSource)
 {
     const mps::SchemeSettings schemes = read(valid);
     EXPECT_TRUE(schemes.isProjection());
-    EXPECT_TRUE(schemes.dummiesCarryPressure()); // at P = 0, as in the divergence
     EXPECT_EQ(schemes.mixedGamma, 0.0);
     EXPECT_NE(schemes.summary().find("pressureLaplacian divergenceOfGradient"), std::string::npos)
         << schemes.summary();
+    // The corrected gradient's fit alone is linear too.
+    EXPECT_TRUE(read("gradient: corrected\ncorrectedRepulsion: none\nsourceTerm: mixed\n")
+                    .isProjection());
     EXPECT_FALSE(mps::SchemeSettings::read(mps::Dictionary::fromString(
                      "radius: {numberDensity: 2.1, laplacian: 2.1}\n"
                      "surfaceDetection: {type: numberDensity, beta: 0.97}\n"
                      "gradient: symmetric\n",
                      "system/mpsSchemes"))
-                     .dummiesCarryPressure());
+                     .isProjection());
 }
 
 TEST(ProjectionSetting, stabilizationIsReadAndChecked)
@@ -69,8 +71,9 @@ TEST(ProjectionSetting, stabilizationIsReadAndChecked)
 TEST(ProjectionSetting, refusesWhatWouldBreakTheProjection)
 {
     const std::vector<std::pair<std::string, std::string>> cases{
-        {"gradient: pMin\nsourceTerm: mixed\n", "needs gradient symmetric"},
-        {"gradient: corrected\nsourceTerm: mixed\n", "not corrected"},
+        {"gradient: pMin\nsourceTerm: mixed\n", "needs gradient symmetric or corrected"},
+        {"gradient: correctedFluid\nsourceTerm: mixed\n", "not correctedFluid"},
+        {"gradient: corrected\nsourceTerm: mixed\n", "needs correctedRepulsion none"},
         {"gradient: symmetric\nsourceTerm: numberDensity\n", "needs sourceTerm mixed"},
         {valid + "negativePressure: clip\n", "needs negativePressure keep"},
         {valid + "wallPressure: hydrostatic\n", "needs wallPressure zeroFlux"},
