@@ -22,6 +22,18 @@ CorrectedRepulsion correctedRepulsion(const std::string& name)
     return optionByName<CorrectedRepulsion>(correctedRepulsionNames(), name);
 }
 
+bool invertibleMoment(Eigen::Matrix3d& moment, int dimension)
+{
+    if (dimension == 2)
+    {
+        moment(2, 2) = 1; // no z: keep the matrix invertible without touching x-y
+    }
+    const Scalar fullEigenvalue = Scalar(1) / dimension;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(moment, Eigen::EigenvaluesOnly); // closed form for 3x3: cheap
+    return eigen.eigenvalues().minCoeff() >= correctedGradientMinEigenvalueRatio * fullEigenvalue;
+}
+
 Vector correctedPressureGradient(std::size_t i, const Particles& particles,
                                  std::span<const Neighbour> neighbours,
                                  const MpsParameters& parameters, CorrectedFit fit,
@@ -63,14 +75,7 @@ Vector correctedPressureGradient(std::size_t i, const Particles& particles,
     const Scalar n0 = parameters.reference.n0Gradient;
     moment /= n0;
     sum /= n0;
-    if (parameters.dimension == 2)
-    {
-        moment(2, 2) = 1; // no z: keep the matrix invertible without touching x-y
-    }
-    const Scalar fullEigenvalue = Scalar(1) / parameters.dimension;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-    eigen.computeDirect(moment, Eigen::EigenvaluesOnly); // closed form for 3x3: cheap
-    if (eigen.eigenvalues().minCoeff() < correctedGradientMinEigenvalueRatio * fullEigenvalue)
+    if (!invertibleMoment(moment, parameters.dimension))
     {
         return pressureGradient(i, particles, neighbours, parameters, GradientVariant::pMin);
     }

@@ -59,6 +59,8 @@
 #include "operators/MpsParameters.hpp"
 #include "particles/Particles.hpp"
 
+#include <Eigen/Core>
+
 #include <string>
 #include <vector>
 
@@ -84,6 +86,10 @@ enum class CorrectedRepulsion
 const std::vector<std::string>& correctedRepulsionNames();
 //- The choice of a name in correctedRepulsionNames().
 CorrectedRepulsion correctedRepulsion(const std::string& name);
+
+//- Whether the moment matrix C_i (divided by n0) is inverted: its smallest eigenvalue reaches
+//  correctedGradientMinEigenvalueRatio of 1/d. In 2D its zz entry is set to 1 first.
+bool invertibleMoment(Eigen::Matrix3d& moment, int dimension);
 
 Vector correctedPressureGradient(std::size_t i, const Particles& particles,
                                  std::span<const Neighbour> neighbours,

@@ -5,7 +5,7 @@
 #include "kernel/weight.hpp"
 #include "operators/correctedPressureGradient.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <utility>
@@ -56,14 +56,7 @@ void pairVectors(std::size_t f, const Particles& particles, std::span<const Neig
     if (variant == GradientVariant::corrected)
     {
         moment /= n0;
-        if (parameters.dimension == 2)
-        {
-            moment(2, 2) = 1;
-        }
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-        eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
-        if (eigen.eigenvalues().minCoeff() >=
-            correctedGradientMinEigenvalueRatio / parameters.dimension)
+        if (invertibleMoment(moment, parameters.dimension))
         {
             scale = moment.inverse() / n0;
         }
