@@ -58,6 +58,33 @@ SCHEMES: dict[str, tuple[str, dict]] = {
                           "hydrostatic (tutorials/stillTank)",
                           {"gradient": "correctedFluid", "correctedRepulsion": "none",
                            "wallPressure": "hydrostatic"}),
+    "current-projection": ("the tutorials' mpsSchemes with the exact projection "
+                           "(pressureLaplacian divergenceOfGradient, mixedGamma 0, the keys it "
+                           "needs: negativePressure keep, dummyPressure none)",
+                           {"pressureLaplacian": "divergenceOfGradient", "mixedGamma": 0,
+                            "negativePressure": "keep", "dummyPressure": "none"}),
+    "current-projection-eps01": ("current-projection with projectionStabilization 0.01 (3D "
+                                 "needs it: PCG stalls at 0, pressure/divergenceOfGradient.hpp)",
+                                 {"pressureLaplacian": "divergenceOfGradient", "mixedGamma": 0,
+                                  "negativePressure": "keep", "dummyPressure": "none",
+                                  "projectionStabilization": 0.01}),
+    "current-projection-noShift": ("current-projection without particle shifting (the "
+                                   "stage that moves particles outside the projection's bound)",
+                                   {"pressureLaplacian": "divergenceOfGradient", "mixedGamma": 0,
+                                    "negativePressure": "keep", "dummyPressure": "none",
+                                    "shifting": None}),
+    "current-projection-corrected": ("current-projection with the corrected gradient's fit as "
+                                     "G (gradient corrected, correctedRepulsion none)",
+                                     {"pressureLaplacian": "divergenceOfGradient",
+                                      "mixedGamma": 0, "negativePressure": "keep",
+                                      "dummyPressure": "none", "gradient": "corrected",
+                                      "correctedRepulsion": "none"}),
+    "current-projection-corrected-noShift": ("current-projection-corrected without particle "
+                                             "shifting",
+                                             {"pressureLaplacian": "divergenceOfGradient",
+                                              "mixedGamma": 0, "negativePressure": "keep",
+                                              "dummyPressure": "none", "gradient": "corrected",
+                                              "correctedRepulsion": "none", "shifting": None}),
     "current-dummyPressure": ("the tutorials' mpsSchemes with the dummies carrying their nearest "
                               "wall particle's pressure (dummyPressure: nearestWall)",
                               {"dummyPressure": "nearestWall"}),
