@@ -166,6 +166,26 @@ struct Tank
     }
 };
 
+//- Twice the fluid's kinetic energy per unit mass before and after a correction, and
+//  |u* - u|^2.
+struct Kinetic
+{
+    double star = 0, after = 0, removed = 0;
+};
+
+Kinetic kinetic(const Tank& tank, const std::vector<mps::Vector>& uStar,
+                const std::vector<mps::Vector>& u)
+{
+    Kinetic k;
+    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
+    {
+        k.star += uStar[f].squaredNorm();
+        k.after += u[f].squaredNorm();
+        k.removed += (uStar[f] - u[f]).squaredNorm();
+    }
+    return k;
+}
+
 TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem)
 {
     Tank tank;
@@ -279,15 +299,9 @@ TEST(DivergenceOfGradient, theCorrectedProjectionIsOrthogonalToo)
     const double before = (g.transpose() * star).cwiseAbs().maxCoeff();
     ASSERT_GT(before, 1.0);
     EXPECT_LT((g.transpose() * after).cwiseAbs().maxCoeff(), 1e-9 * before);
-    double kineticStar = 0, kinetic = 0, removed = 0;
-    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
-    {
-        kineticStar += uStar[f].squaredNorm();
-        kinetic += u[f].squaredNorm();
-        removed += (uStar[f] - u[f]).squaredNorm();
-    }
-    EXPECT_GT(removed, 0.01 * kineticStar);
-    EXPECT_NEAR(kineticStar - kinetic, removed, 1e-9 * kineticStar);
+    const Kinetic k = kinetic(tank, uStar, u);
+    EXPECT_GT(k.removed, 0.01 * k.star);
+    EXPECT_NEAR(k.star - k.after, k.removed, 1e-9 * k.star);
 }
 
 TEST(DivergenceOfGradient, correctsToZeroDivergenceByAnOrthogonalProjection)
@@ -303,15 +317,9 @@ TEST(DivergenceOfGradient, correctsToZeroDivergenceByAnOrthogonalProjection)
     EXPECT_LT(tank.largestDivergence(u), 1e-9 * before);
 
     // Pythagoras: |u*|^2 = |u|^2 + |u* - u|^2, so the kinetic energy falls by |u* - u|^2 / 2.
-    double kineticStar = 0, kinetic = 0, removed = 0;
-    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
-    {
-        kineticStar += uStar[f].squaredNorm();
-        kinetic += u[f].squaredNorm();
-        removed += (uStar[f] - u[f]).squaredNorm();
-    }
-    EXPECT_GT(removed, 0.01 * kineticStar);
-    EXPECT_NEAR(kineticStar - kinetic, removed, 1e-9 * kineticStar);
+    const Kinetic k = kinetic(tank, uStar, u);
+    EXPECT_GT(k.removed, 0.01 * k.star);
+    EXPECT_NEAR(k.star - k.after, k.removed, 1e-9 * k.star);
     // The unknowns no fluid particle reaches carry P = 0.
     for (std::size_t k = 0; k < system.unknownCount(); ++k)
     {
@@ -338,15 +346,9 @@ TEST(DivergenceOfGradient, theStabilizedProjectionTakesOutMoreThanItsCorrection)
     system.gather(tank.particles.pressure, p);
     const Eigen::VectorXd sp = standard.matrix() * p;
 
-    double kineticStar = 0, kinetic = 0, removed = 0;
-    for (std::size_t f = 0; f < tank.fluidCount(); ++f)
-    {
-        kineticStar += uStar[f].squaredNorm();
-        kinetic += u[f].squaredNorm();
-        removed += (uStar[f] - u[f]).squaredNorm();
-    }
+    const Kinetic k = kinetic(tank, uStar, u);
     double stabilizing = 2 * eps * (dt / rho) * (dt / rho) * p.dot(sp);
-    EXPECT_GT(stabilizing, 1e-3 * removed); // the term is there, and positive
+    EXPECT_GT(stabilizing, 1e-3 * k.removed); // the term is there, and positive
     // The rows of the unknowns no fluid reaches (a 1 on the diagonal, gradientMatrix) are a
     // positive semi-definite part of A too: with eps S they carry a pressure, and take out
     // 2 (dt/rho)^2 P_k^2 each.
@@ -354,7 +356,7 @@ TEST(DivergenceOfGradient, theStabilizedProjectionTakesOutMoreThanItsCorrection)
     {
         stabilizing += 2 * (dt / rho) * (dt / rho) * p[k] * p[k];
     }
-    EXPECT_NEAR(kineticStar - kinetic, removed + stabilizing, 1e-9 * kineticStar);
+    EXPECT_NEAR(k.star - k.after, k.removed + stabilizing, 1e-9 * k.star);
 
     // The divergence left is -(dt/rho) eps S P, unknown by unknown (the floor's outer ring
     // included: no fluid reaches it, and its S row is its own).
