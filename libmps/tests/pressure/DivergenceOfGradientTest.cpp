@@ -20,6 +20,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace
@@ -194,6 +195,15 @@ TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem
     const mps::SparseMatrix& a = system.matrix();
     const mps::SparseMatrix transposed = a.transpose();
     EXPECT_LT((a - transposed).norm(), 1e-12 * a.norm());
+    // Compressed, with the columns of every row sorted, as the solvers expect.
+    ASSERT_TRUE(a.isCompressed());
+    for (Eigen::Index row = 0; row < a.rows(); ++row)
+    {
+        const int* begin = a.innerIndexPtr() + a.outerIndexPtr()[row];
+        const int* end = a.innerIndexPtr() + a.outerIndexPtr()[row + 1];
+        EXPECT_TRUE(std::is_sorted(begin, end) && std::adjacent_find(begin, end) == end)
+            << "row " << row;
+    }
     // b = (rho/dt) G^T u* is the mixed source at gamma 0, -(rho/dt) <div u*>: D = -G^T.
     for (std::size_t k = 0; k < system.unknownCount(); ++k)
     {
