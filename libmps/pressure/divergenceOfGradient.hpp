@@ -49,6 +49,12 @@
 //  changes G P), wallPressure zeroFlux (the walls' zero velocity in u*) and dummyPressure none
 //  (the dummies carry P = 0).
 //
+//  Measured (validation/stability/README.md, "The exact projection"): at gamma 0 the
+//  pressure's cycle raised the energy in no step of any run (sloshing, wet bed, still tank,
+//  damBreak), but nothing then holds the volume (floor pressure -6 % at eps 0.01), and the
+//  sloshing period is 20 % short with the symmetric G and 35 % long with the corrected one; at
+//  2 to 5 times the cost. No tutorial uses it.
+//
 //  An unknown that no fluid particle reaches within re_grad (a wall particle further out, in
 //  reach of the Laplacian radius only) has an empty column of G and acts on nothing: its row
 //  is P = 0.
