@@ -7,6 +7,7 @@
 //  energy taken out beyond |u* - u|^2 are exactly -(dt/rho) eps S P and 2 eps (dt/rho)^2 P.S P.
 //  The standard Laplacian leaves a divergence: the check can fail.
 #include "boundary/surfaceDetection.hpp"
+#include "core/Parallel.hpp"
 #include "kernel/ReferenceValues.hpp"
 #include "neighbour/CellList.hpp"
 #include "operators/correctedPressureGradient.hpp"
@@ -250,6 +251,27 @@ TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem
         checked += !isEmpty;
     }
     EXPECT_GT(checked, 200u); // the interior fluid and the floor under it
+}
+
+TEST(DivergenceOfGradient, sameBitsWithOneThreadAndTwo)
+{
+    const Tank tank;
+    const int threads = mps::threadCount();
+    const auto assembled = [&](int n)
+    {
+        mps::setThreadCount(n);
+        mps::PressurePoissonSystem system;
+        tank.assemble(system, 0.1, mps::GradientVariant::corrected);
+        return system;
+    };
+    const mps::PressurePoissonSystem one = assembled(1), two = assembled(2);
+    mps::setThreadCount(threads);
+    const mps::SparseMatrix &a = one.matrix(), &b = two.matrix();
+    ASSERT_EQ(a.nonZeros(), b.nonZeros());
+    EXPECT_TRUE(std::equal(a.valuePtr(), a.valuePtr() + a.nonZeros(), b.valuePtr()));
+    EXPECT_TRUE(std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(),
+                           b.innerIndexPtr()));
+    EXPECT_TRUE(one.rhs() == two.rhs());
 }
 
 TEST(DivergenceOfGradient, theCorrectedGradientIsTheFitAloneAndExactForALinearPressure)
