@@ -94,82 +94,6 @@ void gradientRow(std::size_t f, const Particles& particles, std::span<const Neig
               [](const Entry& a, const Entry& b) { return a.column < b.column; });
 }
 
-//- A = G^T G row by row in parallel (Gustavson's row-wise product): row k of A sums
-//  G_rk G_r. over the rows r of G that hold column k. One thread makes a whole row, in a fixed
-//  order, so the result does not depend on the thread count. Eigen's product is serial; in 3D
-//  it was 57-60 % of a step.
-SparseMatrix transposeTimes(const SparseMatrix& g)
-{
-    const SparseMatrix gt = g.transpose(); // rows of G^T: the G rows that hold each column
-    const std::size_t m = static_cast<std::size_t>(g.cols());
-    SparseMatrix a(g.cols(), g.cols());
-    int* outer = a.outerIndexPtr();
-    // Pass 1: the pattern's row lengths. Marks are cleared after each row, so that every row
-    // costs its own products only.
-    parallelFor(m, [&](std::size_t k)
-    {
-        thread_local std::vector<char> seen;
-        thread_local std::vector<int> columns;
-        seen.resize(m, 0);
-        columns.clear();
-        for (SparseMatrix::InnerIterator r(gt, static_cast<Eigen::Index>(k)); r; ++r)
-        {
-            for (SparseMatrix::InnerIterator l(g, r.col()); l; ++l)
-            {
-                if (!seen[static_cast<std::size_t>(l.col())])
-                {
-                    seen[static_cast<std::size_t>(l.col())] = 1;
-                    columns.push_back(static_cast<int>(l.col()));
-                }
-            }
-        }
-        for (const int c : columns)
-        {
-            seen[static_cast<std::size_t>(c)] = 0;
-        }
-        outer[k + 1] = static_cast<int>(columns.size());
-    });
-    outer[0] = 0;
-    for (std::size_t k = 0; k < m; ++k)
-    {
-        outer[k + 1] += outer[k];
-    }
-    a.resizeNonZeros(outer[m]);
-    int* column = a.innerIndexPtr();
-    double* value = a.valuePtr();
-    // Pass 2: the values, summed in a dense row, the touched columns written in order.
-    parallelFor(m, [&](std::size_t k)
-    {
-        thread_local std::vector<double> sum;
-        thread_local std::vector<char> touched;
-        sum.resize(m, 0.0);
-        touched.resize(m, 0);
-        int next = outer[k];
-        for (SparseMatrix::InnerIterator r(gt, static_cast<Eigen::Index>(k)); r; ++r)
-        {
-            for (SparseMatrix::InnerIterator l(g, r.col()); l; ++l)
-            {
-                const std::size_t c = static_cast<std::size_t>(l.col());
-                if (!touched[c])
-                {
-                    touched[c] = 1;
-                    column[next++] = static_cast<int>(c);
-                }
-                sum[c] += r.value() * l.value();
-            }
-        }
-        std::sort(column + outer[k], column + next);
-        for (int e = outer[k]; e < next; ++e)
-        {
-            const std::size_t c = static_cast<std::size_t>(column[e]);
-            value[e] = sum[c];
-            sum[c] = 0;
-            touched[c] = 0;
-        }
-    });
-    return a;
-}
-
 //- Whether some fluid particle other than i lies within re_grad of i (then i's column of G is
 //  not empty). Pairs are symmetric, so i's own row answers it.
 bool reachedByFluid(std::size_t i, const Particles& particles,
@@ -287,8 +211,8 @@ void PressurePoissonSystem::assembleDivergenceOfGradient(const Particles& partic
     std::vector<std::int32_t> empty;
     gradient_ = gradientMatrix(particles, neighbours, unknownOf_, unknownCount(), parameters,
                                projection.gradient, &empty, &fluidOfRow_);
-    SparseMatrix gtg = transposeTimes(gradient_); // rows sorted, as the solvers expect
-    // Eigen sorts the columns of a sparse sum's rows too.
+    // Eigen sorts the columns of a sparse product's rows (and of a sum's), as the solvers expect.
+    SparseMatrix gtg = SparseMatrix(gradient_.transpose()) * gradient_;
     if (projection.stabilization > 0)
     {
         assemblePairLaplacian(particles, neighbours, source, parameters,
