@@ -11,12 +11,13 @@
 //                 instead of a weighted average, whose kernel for w = re/r - 1 is
 //                 proportional to re / r^3. It weights close pairs much more strongly, which
 //                 stiffens the response to clustering and smooths the pressure.
-//    divergenceOfGradient  the MPS divergence of the symmetric gradient, A = G^T G at re_grad:
-//                 the correction is then an exact projection and never adds kinetic energy
-//                 (pressure/divergenceOfGradient.hpp; re_lap is then the viscosity's only).
-//  standard and higherOrder use re = re_lap and sum over fluid and wall particles. Khayyer & Gotoh normalise HL
-//  with n0; here c_HL is taken on the initial lattice, as lambda is for the standard form,
-//  so that on the lattice <lap x^2> = 2 exactly for both:
+//    divergenceOfGradient  the divergence of the gradient (symmetric or corrected) that
+//                 corrects the velocity, A = G^T G at re_grad: the correction is then an exact
+//                 projection and never adds kinetic energy (pressure/divergenceOfGradient.hpp;
+//                 re_lap is then the viscosity's and the stabilization's only).
+//  standard and higherOrder use re = re_lap and sum over fluid and wall particles. Khayyer &
+//  Gotoh normalise HL with n0; here c_HL is taken on the initial lattice, as lambda is for the
+//  standard form, so that on the lattice <lap x^2> = 2 exactly for both:
 //      c_HL = 2d / sum_lattice re / |r_j|     (sum over the lattice points within re).
 //  The viscous term keeps the standard Laplacian.
 //
@@ -45,8 +46,8 @@ PressureLaplacian pressureLaplacian(const std::string& name);
 //- c_HL on the lattice of spacing l0 (re in the same unit).
 Scalar higherOrderLaplacianFactor(int dimension, Scalar l0, Scalar re);
 
-//- The pair coefficient a(r) of a Laplacian (standard or higherOrder; divergenceOfGradient has
-//  no pair coefficient, and is taken as standard here), <lap phi>_i = sum_j (phi_j - phi_i) a(|r_ij|).
+//- The pair coefficient a(r) of a Laplacian, <lap phi>_i = sum_j (phi_j - phi_i) a(|r_ij|):
+//  standard or higherOrder (divergenceOfGradient has none and is taken as standard here).
 struct LaplacianCoefficient
 {
     PressureLaplacian kind = PressureLaplacian::standard;

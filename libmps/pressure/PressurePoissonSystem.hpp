@@ -8,8 +8,9 @@
 //      A_ii = c sum_j w_ij over fluid and wall neighbours j,   A_ij = -c w_ij for unknown j,
 //  with c = 2d/(lambda n0_lap) and w at re_lap (or the higher-order Laplacian's c_HL re/r^3,
 //  `pressureLaplacian: higherOrder`, higherOrderLaplacian.hpp; or A = G^T G, the divergence of
-//  the gradient, `pressureLaplacian: divergenceOfGradient`, divergenceOfGradient.hpp). Free-surface neighbours carry P = 0 (Dirichlet)
-//  and so appear on the diagonal only; dummy particles take no part. A is symmetric, and
+//  the gradient, `pressureLaplacian: divergenceOfGradient`, divergenceOfGradient.hpp).
+//  Free-surface neighbours carry P = 0 (Dirichlet) and so appear on the diagonal only; dummy
+//  particles take no part. A is symmetric, and
 //  positive definite when every connected group of unknowns touches a Dirichlet particle
 //  (see groundIsolatedGroups). The matrix is assembled in parallel straight into compressed
 //  rows, with a pattern rebuilt every step because particles move.

@@ -100,7 +100,10 @@ bool reachedByFluid(std::size_t i, const Particles& particles,
                     std::span<const Neighbour> neighbours, Scalar re)
 {
     return std::any_of(neighbours.begin(), neighbours.end(), [&](const Neighbour& nb)
-                       { return inGradient(nb, re) && particles.type[nb.j] == ParticleType::fluid; });
+                       {
+                           return inGradient(nb, re) &&
+                                  particles.type[nb.j] == ParticleType::fluid;
+                       });
 }
 } // namespace
 

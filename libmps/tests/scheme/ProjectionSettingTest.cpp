@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pressureLaplacian: divergenceOfGradient` in system/mpsSchemes (pressure/divergenceOfGradient.hpp):
-// read with the operators it is the projection of; each other choice that would break the
+// `pressureLaplacian: divergenceOfGradient` in system/mpsSchemes
+// (pressure/divergenceOfGradient.hpp): read with the operators it is the projection of; each other choice that would break the
 // projection refused with the file, the line and what it needs; mixedGamma 0 accepted.
 #include "core/Error.hpp"
 #include "scheme/SchemeSettings.hpp"
