@@ -57,7 +57,10 @@
 //
 //  An unknown that no fluid particle reaches within re_grad (a wall particle further out, in
 //  reach of the Laplacian radius only) has an empty column of G and acts on nothing: its row
-//  is P = 0.
+//  is P = 0. Isolated groups are grounded at re_lap (groundIsolatedGroups.hpp), as for the
+//  other Laplacians; a group joined to the surface only through the wider stencil then has
+//  one P = 0 particle more than it needs, which keeps the bound (a projection onto fewer
+//  unknowns).
 #include "neighbour/NeighbourList.hpp"
 #include "operators/MpsParameters.hpp"
 #include "particles/Particles.hpp"
