@@ -126,6 +126,18 @@ struct Tank
         return largest;
     }
 
+    //- The unknowns' pressures p put on the particles (0 elsewhere), and G p of the system's G
+    //  at every particle (0 off the fluid).
+    std::vector<mps::Vector> systemGradient(const mps::PressurePoissonSystem& system,
+                                            const Eigen::VectorXd& p)
+    {
+        std::fill(particles.pressure.begin(), particles.pressure.end(), 0.0);
+        system.scatter(p, particles.pressure);
+        std::vector<mps::Vector> gp(particles.size(), mps::Vector::Zero());
+        system.projectionCorrection(p, 3, -1.0, gp); // u -= -1 G p
+        return gp;
+    }
+
     //- The projection's settings: gradient, eps, and b = (rho/dt) G^T u* (no density part).
     static mps::ProjectionSettings projection(double eps, mps::GradientVariant variant =
                                                                mps::GradientVariant::symmetric)
@@ -223,10 +235,7 @@ TEST(DivergenceOfGradient, isTheDivergenceOfTheGradientAsTheOperatorsComputeThem
     {
         p[k] = pressure(random);
     }
-    std::fill(tank.particles.pressure.begin(), tank.particles.pressure.end(), 0.0);
-    system.scatter(p, tank.particles.pressure);
-    std::vector<mps::Vector> gp(tank.particles.size(), mps::Vector::Zero());
-    system.projectionCorrection(p, 3, -1.0, gp);
+    const std::vector<mps::Vector> gp = tank.systemGradient(system, p);
     for (std::size_t f = 0; f < tank.fluidCount(); ++f)
     {
         const mps::Vector expected = mps::pressureGradient(
@@ -294,10 +303,7 @@ TEST(DivergenceOfGradient, theCorrectedGradientIsTheFitAloneAndExactForALinearPr
         p[static_cast<Eigen::Index>(k)] =
             3 + slope.dot(tank.particles.position[system.particleOf(k)]);
     }
-    std::fill(tank.particles.pressure.begin(), tank.particles.pressure.end(), 0.0);
-    system.scatter(p, tank.particles.pressure);
-    std::vector<mps::Vector> gp(tank.particles.size(), mps::Vector::Zero());
-    system.projectionCorrection(p, 3, -1.0, gp);
+    const std::vector<mps::Vector> gp = tank.systemGradient(system, p);
     for (std::size_t f = 0; f < tank.fluidCount(); ++f)
     {
         const mps::Vector fit = mps::correctedPressureGradient(
