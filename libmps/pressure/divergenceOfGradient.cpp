@@ -108,30 +108,26 @@ bool reachedByFluid(std::size_t i, const Particles& particles,
 } // namespace
 
 SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& neighbours,
-                            const std::vector<std::int32_t>& unknownOf, std::size_t unknowns,
+                            const std::vector<std::int32_t>& unknownOf,
+                            const std::vector<std::uint32_t>& particleOf,
                             const MpsParameters& parameters, GradientVariant variant,
                             std::vector<std::int32_t>* emptyColumns,
                             std::vector<std::uint32_t>* fluidOfRow)
 {
     const int d = parameters.dimension;
+    const std::size_t unknowns = particleOf.size();
     std::vector<std::uint32_t> fluid;
-    std::vector<std::uint32_t> unknownParticle(unknowns);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.type[i] == ParticleType::fluid)
         {
             fluid.push_back(static_cast<std::uint32_t>(i));
         }
-        if (unknownOf[i] >= 0)
-        {
-            unknownParticle[static_cast<std::size_t>(unknownOf[i])] =
-                static_cast<std::uint32_t>(i);
-        }
     }
     std::vector<char> reached(unknowns);
     parallelFor(unknowns, [&](std::size_t k)
     {
-        const std::size_t i = unknownParticle[k];
+        const std::size_t i = particleOf[k];
         reached[k] = reachedByFluid(i, particles, neighbours[i], parameters.reGradient);
     });
     std::vector<std::int32_t> empty;
@@ -212,7 +208,7 @@ void PressurePoissonSystem::assembleDivergenceOfGradient(const Particles& partic
                                                          const ProjectionSettings& projection)
 {
     std::vector<std::int32_t> empty;
-    gradient_ = gradientMatrix(particles, neighbours, unknownOf_, unknownCount(), parameters,
+    gradient_ = gradientMatrix(particles, neighbours, unknownOf_, particleOf_, parameters,
                                projection.gradient, &empty, &fluidOfRow_);
     // Eigen sorts the columns of a sparse product's rows (and of a sum's), as the solvers expect.
     SparseMatrix gtg = SparseMatrix(gradient_.transpose()) * gradient_;

@@ -72,11 +72,13 @@
 namespace mps
 {
 //- G: d rows a fluid particle (in particle order, x then y then z), one column an unknown
-//  (unknownOf[j] >= 0), then one row for each unknown that no fluid particle reaches, with a
-//  single 1 on its column so that A = G^T G stays definite (emptyColumns lists those unknowns).
-//  variant: symmetric or corrected. fluidOfRow: the fluid particle of each d rows.
+//  (unknownOf[j] >= 0; particleOf[k] is the particle of unknown k), then one row for each
+//  unknown that no fluid particle reaches, with a single 1 on its column so that A = G^T G
+//  stays definite (emptyColumns lists those unknowns). variant: symmetric or corrected.
+//  fluidOfRow: the fluid particle of each d rows.
 SparseMatrix gradientMatrix(const Particles& particles, const NeighbourList& neighbours,
-                            const std::vector<std::int32_t>& unknownOf, std::size_t unknowns,
+                            const std::vector<std::int32_t>& unknownOf,
+                            const std::vector<std::uint32_t>& particleOf,
                             const MpsParameters& parameters, GradientVariant variant,
                             std::vector<std::int32_t>* emptyColumns = nullptr,
                             std::vector<std::uint32_t>* fluidOfRow = nullptr);

@@ -99,11 +99,16 @@ struct Tank
     std::vector<std::int32_t> emptyColumns(const mps::PressurePoissonSystem& system) const
     {
         std::vector<std::int32_t> unknownOf(particles.size()), empty;
+        std::vector<std::uint32_t> particleOf(system.unknownCount());
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
             unknownOf[i] = system.unknownOf(i);
         }
-        mps::gradientMatrix(particles, neighbours, unknownOf, system.unknownCount(), parameters,
+        for (std::size_t k = 0; k < particleOf.size(); ++k)
+        {
+            particleOf[k] = static_cast<std::uint32_t>(system.particleOf(k));
+        }
+        mps::gradientMatrix(particles, neighbours, unknownOf, particleOf, parameters,
                             mps::GradientVariant::symmetric, &empty);
         return empty;
     }
