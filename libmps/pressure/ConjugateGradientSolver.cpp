@@ -57,8 +57,11 @@ private:
 //  the particles move, so the unknowns, their order and the matrix change, and the kept
 //  hierarchy follows the unknowns by particle id (SmoothedAggregation::remap); its coarse levels
 //  are then those of an older matrix, a weaker preconditioner the more the particles have moved
-//  (ppeBenchmark -reuse). A kept hierarchy that needs more than twice the iterations of the
-//  last fresh one is set up anew at the next step.
+//  (ppeBenchmark -reuse). A kept hierarchy keeps its finest level's eigenvalue estimate too
+//  (SmoothedAggregation::remap): 11-12 % off a step at L/60, 7-9 % at L/20. Its solve is allowed
+//  twice the iterations of the last fresh one; a kept hierarchy that needs more, or that the CG
+//  finds not positive (the estimate no longer covering the spectrum), is set up anew there and
+//  then, and the solve goes on from where it stopped.
 class MultigridConjugateGradientSolver : public PressureSolver
 {
 public:
@@ -79,7 +82,7 @@ public:
                           !previousIds_.empty();
         if (keep)
         {
-            multigrid_.remap(A, oldRows());
+            multigrid_.remap(A, oldRows(), true);
             ++stepsSinceSetup_;
         }
         else
@@ -89,17 +92,19 @@ public:
         }
         previousIds_.swap(ids_);
         ids_.clear();
-        const SolverReport report = preconditionedConjugateGradient(
-            A, b, x, tolerance_, maxIter_,
-            [this](const Eigen::VectorXd& r, Eigen::VectorXd& z) { multigrid_.apply(r, z); },
-            work_);
+        // At least a few: a fresh solve that started converged says little of the next.
+        const int allowed = keep ? std::min(maxIter_, std::max(2 * setupIterations_, 4)) : maxIter_;
+        SolverReport report = iterate(A, b, x, allowed);
         if (!keep)
         {
             setupIterations_ = report.iterations;
         }
-        else if (report.iterations > 2 * setupIterations_)
+        else if (!report.converged)
         {
-            stepsSinceSetup_ = setupInterval_; // worn out: set up anew next step
+            multigrid_.setup(A); // worn out, or no longer positive
+            stepsSinceSetup_ = 1;
+            const SolverReport rest = iterate(A, b, x, maxIter_ - report.iterations);
+            report = {report.iterations + rest.iterations, rest.residual, rest.converged};
         }
         return report;
     }
@@ -119,6 +124,15 @@ public:
     }
 
 private:
+    SolverReport iterate(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                         int iterations)
+    {
+        return preconditionedConjugateGradient(
+            A, b, x, tolerance_, iterations,
+            [this](const Eigen::VectorXd& r, Eigen::VectorXd& z) { multigrid_.apply(r, z); },
+            work_);
+    }
+
     //- For each unknown of this solve, its row in the last solve (-1: not an unknown then).
     std::vector<int> oldRows()
     {

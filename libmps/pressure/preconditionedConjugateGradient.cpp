@@ -48,7 +48,8 @@ SolverReport preconditionedConjugateGradient(const SparseMatrix& A, const Eigen:
         w.p[k] = w.z[k];
         return w.r[k] * w.z[k];
     }, plus);
-    while (iteration < maxIter)
+    // !(rz > 0) also catches a NaN from the preconditioner.
+    while (iteration < maxIter && rz > 0)
     {
         const double pq = parallelReduce(m, rowsPerBlock, 0.0, [&](std::size_t k)
         {
@@ -70,6 +71,10 @@ SolverReport preconditionedConjugateGradient(const SparseMatrix& A, const Eigen:
         precondition(w.r, w.z);
         const double rzNew = parallelReduce(m, rowsPerBlock, 0.0,
                                             [&](std::size_t k) { return w.r[k] * w.z[k]; }, plus);
+        if (!(rzNew > 0))
+        {
+            break; // M is not positive on r: a CG step with it would not reduce the error
+        }
         const double beta = rzNew / rz;
         rz = rzNew;
         parallelFor(m, [&](std::size_t k) { w.p[k] = w.z[k] + beta * w.p[k]; });

@@ -6,7 +6,10 @@
 //  preconditioners that are more than a diagonal (smoothedAggregation.hpp). The stopping test
 //  and the iteration count are those of conjugateGradient.hpp: |b - A x| < tolerance |b| on the
 //  recursively updated residual, iterations = matrix products after the initial residual.
-//  M must be symmetric positive definite and the same operator at every iteration.
+//  M must be symmetric positive definite and the same operator at every iteration. A
+//  preconditioner found not positive (r.z <= 0 for a nonzero r) stops the solve, not converged,
+//  at that iteration, with x the last iterate and the report its residual: the caller may
+//  rebuild M and go on from x.
 //  The sums go through parallelReduce's fixed blocks, so the iterates do not depend on the
 //  thread count when M does not.
 #include "pressure/PressureSolver.hpp"

@@ -24,7 +24,8 @@ void SmoothedAggregation::refresh(const SparseMatrix& A)
     }
 }
 
-void SmoothedAggregation::remap(const SparseMatrix& A, const std::vector<int>& oldRowOf)
+void SmoothedAggregation::remap(const SparseMatrix& A, const std::vector<int>& oldRowOf,
+                                bool keepSpectralRadius)
 {
     if (levels_.size() < 2)
     {
@@ -73,6 +74,6 @@ void SmoothedAggregation::remap(const SparseMatrix& A, const std::vector<int>& o
     finest.r.resize(n);
     finest.d.resize(n);
     finest.A = &A;
-    fitSmoother(finest);
+    fitSmoother(finest, keepSpectralRadius);
 }
 } // namespace mps

@@ -359,10 +359,13 @@ void SmoothedAggregation::setup(const SparseMatrix& A)
     directCoarse_ = direct;
 }
 
-void SmoothedAggregation::fitSmoother(Level& level)
+void SmoothedAggregation::fitSmoother(Level& level, bool keepSpectralRadius)
 {
     level.inverseDiagonal = inverseDiagonalOf(*level.A);
-    level.rho = largestEigenvalue(*level.A, level.inverseDiagonal);
+    if (!keepSpectralRadius || level.rho <= 0)
+    {
+        level.rho = largestEigenvalue(*level.A, level.inverseDiagonal);
+    }
 }
 
 SparseMatrix SmoothedAggregation::transpose(const SparseMatrix& P)

@@ -3,19 +3,23 @@
 //  reaches the answer of the Jacobi PCG on the same PPE; its iterations stay bounded while the
 //  Jacobi iterations grow with the size; the V-cycle is symmetric and positive, as CG needs; the
 //  answer is bitwise the same with one thread and with two; rows coupled to no other stay off the
-//  coarse levels.
+//  coarse levels; a kept hierarchy follows its unknowns by id, and one whose eigenvalue estimate
+//  no longer covers the new matrix is caught (the CG stops on a preconditioner that is not
+//  positive) and set up anew.
 #include "JitteredBlock.hpp"
 
 #include "core/Parallel.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "pressure/PressureSolver.hpp"
 #include "pressure/conjugateGradient.hpp"
+#include "pressure/preconditionedConjugateGradient.hpp"
 #include "pressure/pressurePoissonSource.hpp"
 #include "pressure/smoothedAggregation.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <numeric>
 
 namespace
 {
@@ -212,7 +216,8 @@ TEST(SmoothedAggregation, keptHierarchyFollowsTheUnknownsById)
         yInOldOrder[static_cast<Eigen::Index>(k)] = y[order[k]];
     }
     EXPECT_LT((yInOldOrder - x).norm() / x.norm(), 1e-7);
-    // Measured 18 and 18 (with empty prolongator rows for the new unknowns: 54).
+    // Measured 18 and 19 (18 and 18 when the kept hierarchy's eigenvalue estimate was redone;
+    // with empty prolongator rows for the new unknowns: 54).
     EXPECT_LE(kept.iterations, fresh.iterations + 2);
 }
 
@@ -252,5 +257,83 @@ TEST(SmoothedAggregation, uncoupledRowsStayOffTheCoarseLevels)
     EXPECT_TRUE(report.converged);
     EXPECT_LE(report.iterations, 20);
     EXPECT_LT((b - A * x).norm() / b.norm(), 1.01e-8);
+}
+TEST(SmoothedAggregation, conjugateGradientStopsOnAPreconditionerThatIsNotPositive)
+{
+    // z = -r: r.z < 0 from the start. A CG step with it would move away from the answer; the
+    // solve must stop there, not converged, and leave the guess as it was.
+    const Tank tank(12, 7);
+    const auto& A = tank.system.matrix();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    mps::PreconditionedConjugateGradientWork work;
+    const auto report = mps::preconditionedConjugateGradient(
+        A, tank.system.rhs(), x, 1e-8, 1000,
+        [](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = -r; }, work);
+    EXPECT_FALSE(report.converged);
+    EXPECT_EQ(report.iterations, 0);
+    EXPECT_EQ(x.norm(), 0.0);
+}
+
+//- A plus c times the Laplacian of a chain through the unknowns in their order: the same size,
+//  still symmetric positive definite, but rho(D^-1 A) near 2 (the chain's top mode alternates
+//  in sign from row to row) against the tank's 1.3 or so.
+mps::SparseMatrix withStiffChain(const mps::SparseMatrix& A, double c)
+{
+    std::vector<Eigen::Triplet<double>> entries;
+    for (Eigen::Index i = 0; i < A.rows(); ++i)
+    {
+        for (mps::SparseMatrix::InnerIterator it(A, i); it; ++it)
+        {
+            entries.emplace_back(static_cast<int>(i), static_cast<int>(it.col()), it.value());
+        }
+        if (i + 1 < A.rows())
+        {
+            const int k = static_cast<int>(i);
+            entries.emplace_back(k, k, c);
+            entries.emplace_back(k + 1, k + 1, c);
+            entries.emplace_back(k, k + 1, -c);
+            entries.emplace_back(k + 1, k, -c);
+        }
+    }
+    mps::SparseMatrix B(A.rows(), A.cols());
+    B.setFromTriplets(entries.begin(), entries.end());
+    return B;
+}
+
+TEST(SmoothedAggregation, keptHierarchyThatNoLongerFitsIsSetUpAnew)
+{
+    // multigridSetupInterval 10 keeps the hierarchy, and the finest level's eigenvalue estimate,
+    // between setups. The second matrix's spectrum reaches far beyond the estimate (rho(D^-1 B)
+    // about 1.95 against 1.29) and its coarse levels are not those of B: with the kept cycle M,
+    // M^-1 B is about 41 on the chain's top mode (a cycle that fits keeps it within (0, 1]).
+    // Its solve must stop at its allowance
+    // (twice the first solve's iterations) and go on with a new setup to the answer.
+    const Tank tank(16, 7);
+    const auto& A = tank.system.matrix();
+    const auto n = static_cast<std::size_t>(A.rows());
+    const mps::SparseMatrix B = withStiffChain(A, 20 * A.coeff(0, 0));
+    std::vector<int> sameRows(n);
+    std::iota(sameRows.begin(), sameRows.end(), 0);
+    auto solver = multigridSolver(1e-10, 10);
+    const std::vector<mps::Label> ids(sameRows.begin(), sameRows.end());
+    solver->setUnknownIds(ids);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const auto first = solver->solve(A, tank.system.rhs(), x);
+    ASSERT_TRUE(first.converged);
+    solver->setUnknownIds(ids);
+    const Eigen::VectorXd b = tank.system.rhs();
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(B.rows());
+    const auto kept = solver->solve(B, b, y);
+    Eigen::VectorXd yFresh = Eigen::VectorXd::Zero(B.rows());
+    const auto fresh = multigridSolver(1e-10)->solve(B, b, yFresh);
+    std::printf("first %d iterations; second with the kept hierarchy %d, fresh %d\n",
+                first.iterations, kept.iterations, fresh.iterations);
+    ASSERT_TRUE(kept.converged);
+    EXPECT_LT((b - B * y).norm() / b.norm(), 1.01e-10);
+    // More than the allowance: the kept hierarchy did not reach the answer and a new one did
+    // (measured 17; 81 = 34 kept + 47 after the new setup; 76 fresh from zero). No more than
+    // the allowance and a fresh solve from zero.
+    EXPECT_GT(kept.iterations, 2 * first.iterations);
+    EXPECT_LE(kept.iterations, 2 * first.iterations + fresh.iterations);
 }
 } // namespace
