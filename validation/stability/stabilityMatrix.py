@@ -43,8 +43,10 @@ then measured from its log, its probe CSVs and its particles.vtu files:
                linear theory (README)
     wall s     wall time of mpsFoam as measured here (the machine is shared: ratios only)
 
-Results accumulate in results/results.json (a run already there is not rerun unless --rerun);
-every call rewrites results/stability.md and the PNG plots from all rows present.
+Results accumulate in results/results.json, or the --store named (a run already in any
+results*.json is not rerun unless --rerun, and a rerun moves it to the store); every call
+rewrites results/stability.md and the PNG plots from all rows present (sloshing.png from the
+curves the sloshing rows store, and only when every sloshing run that ran to its end has one).
 
 Examples:
     stabilityMatrix.py --list
@@ -154,8 +156,17 @@ def measure(case: Path, status: int, wall: float) -> dict:
         theory = sloshingPeriod.linear_period(slosh["length"] - l0, slosh["depth"], makeCase.G)
         T, decay, misfit = sloshingPeriod.fit_damped_cosine(heights[:, 0], heights[:, 1] - heights[:, 2], theory)
         row.update(period=T, decay=decay, fit_rms=misfit, period_theory=theory,
-                   periods=int((heights[-1, 0] - heights[0, 0]) / theory))
+                   periods=int((heights[-1, 0] - heights[0, 0]) / theory),
+                   sloshing_curve=sloshing_curve(heights))
     return row
+
+
+def sloshing_curve(heights: np.ndarray, every: float = 0.01) -> list[list[float]]:
+    """waterHeight left - right every 0.01 s, [times, differences], for sloshing.png: the plot
+    is drawn from the rows, so a report does not need the run folders (which are not kept)."""
+    t = np.arange(heights[0, 0], heights[-1, 0] + 0.5 * every, every)
+    dh = np.interp(t, heights[:, 0], heights[:, 1] - heights[:, 2])
+    return [[round(float(v), 6) for v in t], [float(f"{v:.5g}") for v in dh]]
 
 
 def run_name(case_name: str, scheme: str, fine: bool, spacing: float | None = None,
@@ -267,19 +278,29 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(figsize=(10, 4), constrained_layout=True)
-    drawn = 0
+    curves, missing = [], []
     for r in rows:
-        case = work / r["name"]
-        if r["case"] != "sloshing" or not case.exists() or not r["ran"]:
+        if r["case"] != "sloshing" or not r["ran"]:
             continue  # the runs that stopped early are in the table
-        _, h = csv(case, "waterHeight")
-        axes.plot(h[:, 0], h[:, 1] - h[:, 2], label=f"{r['schemes']}, l0 {r['spacing']:g} m",
-                  linewidth=0.9, color=plt.cm.tab10(drawn % 10))
-        drawn += 1
-    if not drawn:
-        plt.close(figure)
+        if "sloshing_curve" in r:
+            curves.append((r, np.array(r["sloshing_curve"][0]), np.array(r["sloshing_curve"][1])))
+        elif (work / r["name"]).exists():
+            _, h = csv(work / r["name"], "waterHeight")
+            curves.append((r, h[:, 0], h[:, 1] - h[:, 2]))
+        else:
+            missing.append(r["name"])
+    if missing:
+        # A plot without them would replace one that has them: keep it.
+        print(f"{RESULTS / 'sloshing.png'} left as it is: no curve stored for "
+              f"{', '.join(missing)} and no run folder in {work} (rerun them, or --remeasure "
+              f"with their folders, to store one)")
         return
+    if not curves:
+        return
+    figure, axes = plt.subplots(figsize=(10, 4), constrained_layout=True)
+    for drawn, (r, t, dh) in enumerate(curves):
+        axes.plot(t, dh, label=f"{r['schemes']}, l0 {r['spacing']:g} m",
+                  linewidth=0.9, color=plt.cm.tab10(drawn % 10))
     T = next(r["period_theory"] for r in rows if r["case"] == "sloshing")
     for k in range(1, 8):
         axes.axvline(k * T, color="k", linewidth=0.4, linestyle=":")
@@ -293,12 +314,35 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
 
 
 def all_rows(rows: list[dict]) -> list[dict]:
-    """rows, with those of the other results*.json files (a row of rows wins)."""
-    merged = {}
+    """rows, with those of the other results*.json files (a row of rows wins over its own
+    file's older copy). A run is in one file only (save_row moves it); one found in two stops
+    the report, since which of the two the table showed would depend on --store."""
+    merged, source = {}, {}
     for path in sorted(RESULTS.glob("results*.json")):
-        merged.update({r["name"]: r for r in json.loads(path.read_text())})
+        for r in json.loads(path.read_text()):
+            if r["name"] in source:
+                raise SystemExit(f"stabilityMatrix.py: run {r['name']} is in both "
+                                 f"{source[r['name']]} and {path}: remove one of them")
+            source[r["name"]] = path
+            merged[r["name"]] = r
     merged.update({r["name"]: r for r in rows})
     return list(merged.values())
+
+
+def save_row(store: Path, rows: list[dict], row: dict) -> list[dict]:
+    """rows with row in place of any run of its name, written to store; a run of that name in
+    another results*.json is taken out of it (the run moves to store)."""
+    rows = [r for r in rows if r["name"] != row["name"]] + [row]
+    atomicWrite.write_text(store, json.dumps(rows, indent=1))
+    for path in sorted(RESULTS.glob("results*.json")):
+        if path.resolve() == store.resolve():
+            continue
+        other = json.loads(path.read_text())
+        kept = [r for r in other if r["name"] != row["name"]]
+        if len(kept) != len(other):
+            atomicWrite.write_text(path, json.dumps(kept, indent=1))
+            print(f"  {row['name']} moved from {path.name} to {store.name}", flush=True)
+    return rows
 
 
 def report(rows: list[dict], work: Path) -> None:
@@ -364,8 +408,7 @@ def main(argv=None) -> int:
                 print(f"running {name}", flush=True)
                 row = run(case, scheme, args.fine, args.work, args.end_time, args.spacing,
                           args.write_interval)
-                rows = [r for r in rows if r["name"] != name] + [row]
-                atomicWrite.write_text(store, json.dumps(rows, indent=1))
+                rows = save_row(store, rows, row)
                 print(f"  ran {row['ran']} reached {row['reached']:.4g} s, "
                       f"wall {row['wall_time']:.0f} s", flush=True)
                 report(rows, args.work)
