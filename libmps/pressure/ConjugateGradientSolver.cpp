@@ -80,6 +80,7 @@ public:
         const bool keep = stepsSinceSetup_ < setupInterval_ &&
                           ids_.size() == static_cast<std::size_t>(A.rows()) &&
                           !previousIds_.empty();
+        ++solves_;
         if (keep)
         {
             multigrid_.remap(A, oldRows(), true);
@@ -88,6 +89,7 @@ public:
         else
         {
             multigrid_.setup(A);
+            ++setups_;
             stepsSinceSetup_ = 1;
         }
         previousIds_.swap(ids_);
@@ -102,6 +104,8 @@ public:
         else if (!report.converged)
         {
             multigrid_.setup(A); // worn out, or no longer positive
+            ++setups_;
+            ++setupsWithinASolve_;
             stepsSinceSetup_ = 1;
             const SolverReport rest = iterate(A, b, x, maxIter_ - report.iterations);
             report = {report.iterations + rest.iterations, rest.residual, rest.converged};
@@ -110,6 +114,17 @@ public:
     }
 
     bool wantsUnknownIds() const override { return setupInterval_ > 1; }
+
+    std::string summary() const override
+    {
+        if (setupInterval_ == 1)
+        {
+            return {};
+        }
+        return format("multigrid setups: %ld in %ld solves, %ld within a solve (the kept "
+                      "hierarchy stopped short)",
+                      setups_, solves_, setupsWithinASolve_);
+    }
     void setUnknownIds(const std::vector<Label>& ids) override { ids_ = ids; }
 
     std::string description() const override
@@ -163,6 +178,7 @@ private:
     int setupInterval_;
     int stepsSinceSetup_ = 0;
     int setupIterations_ = 0;
+    long solves_ = 0, setups_ = 0, setupsWithinASolve_ = 0;
     std::vector<Label> ids_, previousIds_;
     std::vector<int> rowOfId_;
     SmoothedAggregation multigrid_;

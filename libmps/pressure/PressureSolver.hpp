@@ -48,6 +48,9 @@ public:
     virtual bool wantsUnknownIds() const { return false; }
     //- ids[k]: the particle id of unknown row k of the next solve.
     virtual void setUnknownIds(const std::vector<Label>& /*ids*/) {}
+    //- What the solver did over the run beyond its iterations, for the end-of-run summary
+    //  (empty: nothing to say).
+    virtual std::string summary() const { return {}; }
 };
 
 const std::vector<std::string>& pressureSolverNames();

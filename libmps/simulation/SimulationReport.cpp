@@ -106,6 +106,10 @@ std::string Simulation::summary() const
                    stepsRun_ > 0 ? iterationsTotal_ / stepsRun_ : 0.0, unconvergedSolves_);
     text += unconvergedSolves_ > 0 ? format(" (worst residual %.3g)\n", worstResidual_)
                                    : std::string("\n");
+    if (const std::string solver = step_->solver().summary(); !solver.empty())
+    {
+        text += "            " + solver + "\n";
+    }
     text += format("Density     largest fluid n*/n0 %.4g\n", maxNumberDensityRatio_);
     text += format("Phases      neighbours %.1f%%  explicit %.1f%%  PPE assembly %.1f%%  "
                    "PPE solve %.1f%%  correction %.1f%%  output %.1f%%\n",

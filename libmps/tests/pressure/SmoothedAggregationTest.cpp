@@ -219,6 +219,8 @@ TEST(SmoothedAggregation, keptHierarchyFollowsTheUnknownsById)
     // Measured 18 and 19 (18 and 18 when the kept hierarchy's eigenvalue estimate was redone;
     // with empty prolongator rows for the new unknowns: 54).
     EXPECT_LE(kept.iterations, fresh.iterations + 2);
+    EXPECT_EQ(solver->summary(), "multigrid setups: 1 in 2 solves, 0 within a solve (the kept "
+                                 "hierarchy stopped short)");
 }
 
 TEST(SmoothedAggregation, uncoupledRowsStayOffTheCoarseLevels)
@@ -335,5 +337,7 @@ TEST(SmoothedAggregation, keptHierarchyThatNoLongerFitsIsSetUpAnew)
     // the allowance and a fresh solve from zero.
     EXPECT_GT(kept.iterations, 2 * first.iterations);
     EXPECT_LE(kept.iterations, 2 * first.iterations + fresh.iterations);
+    EXPECT_EQ(solver->summary(), "multigrid setups: 2 in 2 solves, 1 within a solve (the kept "
+                                 "hierarchy stopped short)");
 }
 } // namespace
