@@ -58,7 +58,8 @@ private:
 //  hierarchy follows the unknowns by particle id (SmoothedAggregation::remap); its coarse levels
 //  are then those of an older matrix, a weaker preconditioner the more the particles have moved
 //  (ppeBenchmark -reuse). A kept hierarchy keeps its finest level's eigenvalue estimate too
-//  (SmoothedAggregation::remap): 11-12 % off a step at L/60, 7-9 % at L/20. Its solve is allowed
+//  (SmoothedAggregation::remap): 13-15 % off a step at L/60, 10-15 % off the solve at L/20
+//  (benchmarks/README.md, Multigrid setup interval). Its solve is allowed
 //  twice the iterations of the last fresh one; a kept hierarchy that needs more, or that the CG
 //  finds not positive (the estimate no longer covering the spectrum), is set up anew there and
 //  then, and the solve goes on from where it stopped.
@@ -114,6 +115,7 @@ public:
     }
 
     bool wantsUnknownIds() const override { return setupInterval_ > 1; }
+    void setUnknownIds(const std::vector<Label>& ids) override { ids_ = ids; }
 
     std::string summary() const override
     {
@@ -125,7 +127,6 @@ public:
                       "hierarchy stopped short)",
                       setups_, solves_, setupsWithinASolve_);
     }
-    void setUnknownIds(const std::vector<Label>& ids) override { ids_ = ids; }
 
     std::string description() const override
     {
