@@ -68,6 +68,40 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
     });
 }
 
+void NeighbourList::keepWithin(const NeighbourList& from, Scalar radius)
+{
+    radius_ = radius;
+    const std::size_t n = from.size();
+    size_ = n;
+    const std::size_t blocks = from.blockPairs_.size();
+    blockPairs_.resize(blocks);
+    begin_.resize(from.begin_.size());
+    parallelFor(blocks, [&](std::size_t b)
+    {
+        std::vector<Neighbour> buffer; // as in build: no shared cache lines between threads
+        buffer.swap(blockPairs_[b]);
+        const std::size_t end = std::min(n, (b + 1) * rowsPerBlock);
+        const std::size_t pairs = from.begin_[end + b];
+        if (buffer.size() < pairs)
+        {
+            buffer.resize(pairs);
+        }
+        const Neighbour* in = from.blockPairs_[b].data();
+        std::size_t used = 0;
+        for (std::size_t i = b * rowsPerBlock; i < end; ++i)
+        {
+            begin_[i + b] = static_cast<std::uint32_t>(used);
+            for (std::size_t e = from.begin_[i + b]; e < from.begin_[i + b + 1]; ++e)
+            {
+                buffer[used] = in[e];
+                used += in[e].r < radius;
+            }
+        }
+        begin_[end + b] = static_cast<std::uint32_t>(used);
+        buffer.swap(blockPairs_[b]);
+    });
+}
+
 //- Recomputes the distance of every pair (i, j) for which update(i, j) holds.
 template<class Predicate>
 void NeighbourList::updateDistancesWhere(const std::vector<Vector>& x, Predicate&& update)

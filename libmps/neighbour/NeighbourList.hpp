@@ -30,6 +30,12 @@ public:
     void build(const std::vector<Vector>& x, const CellList& cells, Scalar radius,
                const std::vector<char>& hasRow);
 
+    //- The pairs of `from` with r < radius, each row's in its order and with its distances:
+    //  exactly the pairs an operator of that radius takes from `from`, without a search. For
+    //  operators with a smaller radius than the list's (the paper's re_lap 4.0 against 2.1 for
+    //  the rest), which would otherwise walk pairs they all skip.
+    void keepWithin(const NeighbourList& from, Scalar radius);
+
     //- Recomputes the stored distances after small moves of the particles (the pairs are kept).
     void updateDistances(const std::vector<Vector>& x);
     //- The same after only the particles with moved[i] != 0 moved: just their pairs.

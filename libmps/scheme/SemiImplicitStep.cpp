@@ -26,6 +26,7 @@ SemiImplicitStep::SemiImplicitStep(MpsParameters parameters, SchemeSettings sche
                                    std::unique_ptr<PressureSolver> solver)
     : parameters_(std::move(parameters)), schemes_(std::move(schemes)), solver_(std::move(solver))
 {
+    separateNear_ = nearRadius() < parameters_.largestRadius();
 }
 
 StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes& times)
@@ -55,9 +56,13 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
         neighbours_.updateDistances(particles.position, movedByCollision_);
         pressureCycle += account(particles, &EnergyBudget::collision, energy);
     }
+    if (separateNear_)
+    {
+        nearNeighbours_.keepWithin(neighbours_, nearRadius()); // after the collision's moves
+    }
     lap(times.neighbours, start);
 
-    numberDensity(neighbours_, parameters_.reNumberDensity, isActive_,
+    numberDensity(nearNeighbours(), parameters_.reNumberDensity, isActive_,
                   particles.numberDensity); // step 2
     StepReport report = solvePressure(particles, dt, times); // steps 3 and 4
     start = wallClock();

@@ -20,6 +20,7 @@
 #include "scheme/SchemeSettings.hpp"
 #include "scheme/energyBudget.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -93,8 +94,22 @@ private:
     SchemeSettings schemes_;
     std::unique_ptr<PressureSolver> solver_;
 
+    //- The list for operators whose radius is at most max(re_n, re_grad): neighbours_ itself
+    //  when that is the largest radius (the tutorials: 2.1 for all), else nearNeighbours_,
+    //  its pairs within that radius (the paper's re_lap 4.0: a seventh of the pairs).
+    const NeighbourList& nearNeighbours() const
+    {
+        return separateNear_ ? nearNeighbours_ : neighbours_;
+    }
+    Scalar nearRadius() const
+    {
+        return std::max(parameters_.reNumberDensity, parameters_.reGradient);
+    }
+
     CellList cells_;
-    NeighbourList neighbours_;
+    NeighbourList neighbours_; // to the largest radius
+    NeighbourList nearNeighbours_;
+    bool separateNear_ = false;
     NearestWallPressure nearestWallPressure_; // dummyPressure: nearestWall
     PressurePoissonSystem system_;
     // Work arrays, sized once and reused every step.

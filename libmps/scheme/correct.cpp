@@ -26,7 +26,8 @@ void SemiImplicitStep::correct(Particles& particles, Scalar dt)
             {
                 velocityWork_[i] = particles.velocity[i] -
                                    dt / parameters_.rho *
-                                       pressureGradient(i, particles, neighbours_[i], parameters_,
+                                       pressureGradient(i, particles, nearNeighbours()[i],
+                                                        parameters_,
                                                         schemes_.gradient,
                                                         schemes_.dummyPressure ==
                                                             DummyPressure::nearestWall,
@@ -70,7 +71,7 @@ void SemiImplicitStep::smoothVelocity(Particles& particles, Scalar dt)
         }
         const Vector ui = particles.velocity[i];
         Vector sum = Vector::Zero();
-        for (const Neighbour& nb : neighbours_[i])
+        for (const Neighbour& nb : nearNeighbours()[i])
         {
             if (nb.r < re && isFluid_[nb.j])
             {

@@ -16,7 +16,7 @@ namespace mps
 {
 std::size_t SemiImplicitStep::detectSurface(const Particles& particles)
 {
-    return mps::detectSurface(schemes_.surfaceDetectionSettings(), particles, neighbours_,
+    return mps::detectSurface(schemes_.surfaceDetectionSettings(), particles, nearNeighbours(),
                               parameters_, isActive_, isSurface_);
 }
 
@@ -41,7 +41,7 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
                                            : particles.velocity[i];
         });
         std::swap(particles.velocity, velocityWork_);
-        pressurePoissonSource(schemes_.sourceTermSettings(), particles, neighbours_,
+        pressurePoissonSource(schemes_.sourceTermSettings(), particles, nearNeighbours(),
                               isUnknown_, parameters_, dt, source_);
         std::swap(particles.velocity, velocityWork_);
         addHydrostaticWallFlux(particles, neighbours_, isUnknown_, parameters_,
@@ -53,12 +53,12 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
         // with G in the assembly (pressure/divergenceOfGradient.hpp).
         const SourceTermSettings settings{SourceTerm::numberDensity, 0,
                                           schemes_.sourceRelaxation * schemes_.mixedGamma};
-        pressurePoissonSource(settings, particles, neighbours_, isUnknown_, parameters_, dt,
+        pressurePoissonSource(settings, particles, nearNeighbours(), isUnknown_, parameters_, dt,
                               source_);
     }
     else
     {
-        pressurePoissonSource(schemes_.sourceTermSettings(), particles, neighbours_,
+        pressurePoissonSource(schemes_.sourceTermSettings(), particles, nearNeighbours(),
                               isUnknown_, parameters_, dt, source_);
     }
     report.groundedGroups =

@@ -134,3 +134,57 @@ TEST(NeighbourList, updatingTheMovedParticlesPairsEqualsUpdatingAll)
     }
 }
 } // namespace
+
+namespace
+{
+TEST(NeighbourList, keptWithinASmallerRadiusIsTheListAtThatRadius)
+{
+    // The paper's radii: a list to 4.0 l0 kept within 2.1 l0. Each row holds the pairs of the
+    // wide row that are closer than 2.1 l0, in the wide row's order and with its distances, and
+    // as a set exactly those a test of every pair finds; a row the wide list left empty (no
+    // row wanted) stays empty.
+    const std::vector<Vector> x = lattice(14, 11, 12, 0.01, 0.003, 7);
+    mps::CellList cells;
+    cells.build(x, 0.04, 3);
+    std::vector<char> rows(x.size(), 1);
+    for (std::size_t i = 0; i < x.size(); i += 5)
+    {
+        rows[i] = 0;
+    }
+    mps::NeighbourList wide, near;
+    wide.build(x, cells, 0.04, rows);
+    near.keepWithin(wide, 0.021);
+    ASSERT_GT(x.size(), 2 * mps::NeighbourList::rowsPerBlock); // several blocks
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        std::vector<std::pair<std::uint32_t, double>> expected, found, allPairs;
+        for (const mps::Neighbour& n : wide[i])
+        {
+            if (n.r < 0.021)
+            {
+                expected.emplace_back(n.j, n.r);
+            }
+        }
+        for (const mps::Neighbour& n : near[i])
+        {
+            found.emplace_back(n.j, n.r);
+        }
+        ASSERT_EQ(found, expected) << "row " << i; // the same order, the same bits
+        for (std::size_t j = 0; rows[i] && j < x.size(); ++j)
+        {
+            const double r2 = (x[j] - x[i]).squaredNorm();
+            if (j != i && r2 < 0.021 * 0.021)
+            {
+                allPairs.emplace_back(static_cast<std::uint32_t>(j), std::sqrt(r2));
+            }
+        }
+        std::sort(found.begin(), found.end());
+        ASSERT_EQ(found, allPairs) << "row " << i;
+        pairs += found.size();
+    }
+    EXPECT_GT(pairs, 20 * x.size()); // about 30 a row inside the block
+    EXPECT_EQ(near.size(), wide.size());
+    EXPECT_EQ(near.radius(), 0.021);
+}
+} // namespace
