@@ -153,6 +153,20 @@ TEST(SmoothedAggregation, sameBitsWithOneThreadAndTwo)
     mps::setThreadCount(threads);
     EXPECT_EQ(x[0], x[1]); // bit for bit
 }
+//- The entries of A, to build a matrix from it and more.
+std::vector<Eigen::Triplet<double>> entriesOf(const mps::SparseMatrix& A)
+{
+    std::vector<Eigen::Triplet<double>> entries;
+    for (Eigen::Index i = 0; i < A.rows(); ++i)
+    {
+        for (mps::SparseMatrix::InnerIterator it(A, i); it; ++it)
+        {
+            entries.emplace_back(static_cast<int>(i), static_cast<int>(it.col()), it.value());
+        }
+    }
+    return entries;
+}
+
 //- B = Q A Q^T with row k of A as row order[k] of B: the same PPE with its unknowns renumbered.
 mps::SparseMatrix renumbered(const mps::SparseMatrix& A, const std::vector<int>& order)
 {
@@ -230,14 +244,7 @@ TEST(SmoothedAggregation, uncoupledRowsStayOffTheCoarseLevels)
     const Tank tank(16, 7);
     const auto& T = tank.system.matrix();
     const Eigen::Index m = T.rows(), k = 3000;
-    std::vector<Eigen::Triplet<double>> entries;
-    for (Eigen::Index i = 0; i < m; ++i)
-    {
-        for (mps::SparseMatrix::InnerIterator it(T, i); it; ++it)
-        {
-            entries.emplace_back(static_cast<int>(i), static_cast<int>(it.col()), it.value());
-        }
-    }
+    std::vector<Eigen::Triplet<double>> entries = entriesOf(T);
     for (Eigen::Index i = 0; i < k; ++i)
     {
         entries.emplace_back(static_cast<int>(m + i), static_cast<int>(m + i),
@@ -281,21 +288,13 @@ TEST(SmoothedAggregation, conjugateGradientStopsOnAPreconditionerThatIsNotPositi
 //  in sign from row to row) against the tank's 1.3 or so.
 mps::SparseMatrix withStiffChain(const mps::SparseMatrix& A, double c)
 {
-    std::vector<Eigen::Triplet<double>> entries;
-    for (Eigen::Index i = 0; i < A.rows(); ++i)
+    std::vector<Eigen::Triplet<double>> entries = entriesOf(A);
+    for (int k = 0; k + 1 < A.rows(); ++k)
     {
-        for (mps::SparseMatrix::InnerIterator it(A, i); it; ++it)
-        {
-            entries.emplace_back(static_cast<int>(i), static_cast<int>(it.col()), it.value());
-        }
-        if (i + 1 < A.rows())
-        {
-            const int k = static_cast<int>(i);
-            entries.emplace_back(k, k, c);
-            entries.emplace_back(k + 1, k + 1, c);
-            entries.emplace_back(k, k + 1, -c);
-            entries.emplace_back(k + 1, k, -c);
-        }
+        entries.emplace_back(k, k, c);
+        entries.emplace_back(k + 1, k + 1, c);
+        entries.emplace_back(k, k + 1, -c);
+        entries.emplace_back(k + 1, k, -c);
     }
     mps::SparseMatrix B(A.rows(), A.cols());
     B.setFromTriplets(entries.begin(), entries.end());
@@ -308,8 +307,8 @@ TEST(SmoothedAggregation, keptHierarchyThatNoLongerFitsIsSetUpAnew)
     // between setups. The second matrix's spectrum reaches far beyond the estimate (rho(D^-1 B)
     // about 1.95 against 1.29) and its coarse levels are not those of B: with the kept cycle M,
     // M^-1 B is about 41 on the chain's top mode (a cycle that fits keeps it within (0, 1]).
-    // Its solve must stop at its allowance
-    // (twice the first solve's iterations) and go on with a new setup to the answer.
+    // Its solve must stop at its allowance (twice the first solve's iterations) and go on with
+    // a new setup to the answer.
     const Tank tank(16, 7);
     const auto& A = tank.system.matrix();
     const auto n = static_cast<std::size_t>(A.rows());
