@@ -76,8 +76,7 @@ import makeCase  # noqa: E402
 from particlePaths import drift, lost_split, time_folders  # noqa: E402
 import sloshingPeriod  # noqa: E402
 import atomicWrite  # noqa: E402
-
-RESULTS = HERE / "results"
+from resultStore import RESULTS, all_rows, save_row  # noqa: E402
 TAU = 0.05  # s, the window of the slow part of the pressure
 #: What the figures say of how they were made.
 MACHINE = ("stabilityMatrix.py --cases ... --schemes ... [--fine | --spacing L] (README.md: the "
@@ -311,38 +310,6 @@ def sloshing_plot(work: Path, rows: list[dict]) -> None:
     axes.legend(fontsize="small", ncol=3)
     atomicWrite.save_figure(figure, RESULTS / "sloshing.png", dpi=80)
     plt.close(figure)
-
-
-def all_rows(rows: list[dict]) -> list[dict]:
-    """rows, with those of the other results*.json files (a row of rows wins over its own
-    file's older copy). A run is in one file only (save_row moves it); one found in two stops
-    the report, since which of the two the table showed would depend on --store."""
-    merged, source = {}, {}
-    for path in sorted(RESULTS.glob("results*.json")):
-        for r in json.loads(path.read_text()):
-            if r["name"] in source:
-                raise SystemExit(f"stabilityMatrix.py: run {r['name']} is in both "
-                                 f"{source[r['name']]} and {path}: remove one of them")
-            source[r["name"]] = path
-            merged[r["name"]] = r
-    merged.update({r["name"]: r for r in rows})
-    return list(merged.values())
-
-
-def save_row(store: Path, rows: list[dict], row: dict) -> list[dict]:
-    """rows with row in place of any run of its name, written to store; a run of that name in
-    another results*.json is taken out of it (the run moves to store)."""
-    rows = [r for r in rows if r["name"] != row["name"]] + [row]
-    atomicWrite.write_text(store, json.dumps(rows, indent=1))
-    for path in sorted(RESULTS.glob("results*.json")):
-        if path.resolve() == store.resolve():
-            continue
-        other = json.loads(path.read_text())
-        kept = [r for r in other if r["name"] != row["name"]]
-        if len(kept) != len(other):
-            atomicWrite.write_text(path, json.dumps(kept, indent=1))
-            print(f"  {row['name']} moved from {path.name} to {store.name}", flush=True)
-    return rows
 
 
 def report(rows: list[dict], work: Path) -> None:
