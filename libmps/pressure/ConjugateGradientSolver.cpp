@@ -186,6 +186,91 @@ private:
     PreconditionedConjugateGradientWork work_;
 };
 
+//- `preconditioner: auto`: the diagonal one below autoMultigridUnknowns unknowns (default
+//  100,000), the multigrid set up every multigridSetupInterval steps (10 unless given) from
+//  there, chosen at the first solve and kept for the run. benchmarks/README.md (Scaling,
+//  damBreak from rest, 2 threads): Jacobi is the faster to L/20 (17,000 unknowns; also
+//  flowing), the two are level at L/30 (about 60,000), and the multigrid is 1.6 times faster at
+//  L/45 (190,000) and 2.2 at L/60 (440,000), where Jacobi's iterations (150 to 200 a step) have
+//  grown like 1/l0. Where the two cross depends on the caches (both solvers slow down as their
+//  matrices leave them), so the size is a key.
+class AutoConjugateGradientSolver : public PressureSolver
+{
+public:
+    AutoConjugateGradientSolver(double tolerance, int maxIter, int setupInterval,
+                                long autoMultigridUnknowns)
+        : tolerance_(tolerance), maxIter_(maxIter), setupInterval_(setupInterval),
+          autoMultigridUnknowns_(autoMultigridUnknowns)
+    {
+    }
+
+    SolverReport solve(const SparseMatrix& A, const Eigen::VectorXd& b,
+                       Eigen::VectorXd& x) override
+    {
+        if (!chosen_ && A.rows() > 0)
+        {
+            multigrid_ = A.rows() >= autoMultigridUnknowns_;
+            if (multigrid_)
+            {
+                chosen_ = std::make_unique<MultigridConjugateGradientSolver>(tolerance_, maxIter_,
+                                                                             setupInterval_);
+                chosen_->setUnknownIds(ids_);
+            }
+            else
+            {
+                chosen_ = std::make_unique<ConjugateGradientSolver>(true, tolerance_, maxIter_);
+            }
+            firstUnknowns_ = A.rows();
+        }
+        return chosen_ ? chosen_->solve(A, b, x) : SolverReport{};
+    }
+
+    //- Before the choice the ids are kept, in case the multigrid is chosen.
+    bool wantsUnknownIds() const override { return !chosen_ || chosen_->wantsUnknownIds(); }
+    void setUnknownIds(const std::vector<Label>& ids) override
+    {
+        if (chosen_)
+        {
+            chosen_->setUnknownIds(ids);
+        }
+        else
+        {
+            ids_ = ids;
+        }
+    }
+
+    std::string description() const override
+    {
+        return format("PCG (auto preconditioner: diagonal below %ld unknowns, else multigrid set "
+                      "up every %d steps; tolerance %g, maxIter %d)",
+                      autoMultigridUnknowns_, setupInterval_, tolerance_,
+                      maxIter_);
+    }
+
+    std::string summary() const override
+    {
+        if (!chosen_)
+        {
+            return {};
+        }
+        const std::string chose =
+            format("auto preconditioner: %s (%ld unknowns at the first solve)",
+                   multigrid_ ? "multigrid" : "diagonal", static_cast<long>(firstUnknowns_));
+        const std::string more = chosen_->summary();
+        return more.empty() ? chose : chose + "; " + more;
+    }
+
+private:
+    double tolerance_;
+    int maxIter_;
+    int setupInterval_;
+    long autoMultigridUnknowns_;
+    bool multigrid_ = false;
+    Eigen::Index firstUnknowns_ = 0;
+    std::vector<Label> ids_;
+    std::unique_ptr<PressureSolver> chosen_;
+};
+
 template<class Preconditioner>
 class EigenConjugateGradientSolver : public PressureSolver
 {
@@ -224,8 +309,8 @@ private:
 
 const std::vector<std::string>& preconditionerNames()
 {
-    static const std::vector<std::string> names{"diagonal", "incompleteCholesky", "multigrid",
-                                                "none"};
+    static const std::vector<std::string> names{"auto", "diagonal", "incompleteCholesky",
+                                                "multigrid", "none"};
     return names;
 }
 } // namespace
@@ -236,9 +321,18 @@ std::unique_ptr<PressureSolver> makeConjugateGradientSolver(const Dictionary& di
         dict.getWordOrDefault("preconditioner", "diagonal", preconditionerNames());
     const double tolerance = dict.getOrDefault<double>("tolerance", 1.0e-8, openInterval(0, 1));
     const int maxIter = dict.getOrDefault<int>("maxIter", 1000, positiveInteger());
-    // Read whatever the preconditioner, so switching to multigrid needs no other edit.
-    const int setupInterval =
-        dict.getOrDefault<int>("multigridSetupInterval", 1, positiveInteger());
+    // Read whatever the preconditioner, so switching to multigrid needs no other edit. auto's
+    // multigrid is set up every 10 steps unless the key says otherwise (benchmarks/README.md,
+    // Multigrid setup interval: a fifth to a quarter off a step at L/45 and L/60).
+    const int setupInterval = dict.getOrDefault<int>(
+        "multigridSetupInterval", preconditioner == "auto" ? 10 : 1, positiveInteger());
+    const int autoMultigridUnknowns =
+        dict.getOrDefault<int>("autoMultigridUnknowns", 100000, positiveInteger());
+    if (preconditioner == "auto")
+    {
+        return std::make_unique<AutoConjugateGradientSolver>(tolerance, maxIter, setupInterval,
+                                                             autoMultigridUnknowns);
+    }
     if (preconditioner == "multigrid")
     {
         return std::make_unique<MultigridConjugateGradientSolver>(tolerance, maxIter,

@@ -3,9 +3,9 @@
 //  reaches the answer of the Jacobi PCG on the same PPE; its iterations stay bounded while the
 //  Jacobi iterations grow with the size; the V-cycle is symmetric and positive, as CG needs; the
 //  answer is bitwise the same with one thread and with two; rows coupled to no other stay off the
-//  coarse levels; a kept hierarchy follows its unknowns by id, and one whose eigenvalue estimate
-//  no longer covers the new matrix is caught (the CG stops on a preconditioner that is not
-//  positive) and set up anew.
+//  coarse levels; a kept hierarchy follows its unknowns by id, and one that no longer fits the
+//  new matrix is set up anew within the solve; the CG stops on a preconditioner that is not
+//  positive; `preconditioner: auto` takes the multigrid from its size.
 #include "JitteredBlock.hpp"
 
 #include "core/Parallel.hpp"
@@ -20,6 +20,7 @@
 
 #include <cstdio>
 #include <numeric>
+#include <string>
 
 namespace
 {
@@ -338,5 +339,35 @@ TEST(SmoothedAggregation, keptHierarchyThatNoLongerFitsIsSetUpAnew)
     EXPECT_LE(kept.iterations, 2 * first.iterations + fresh.iterations);
     EXPECT_EQ(solver->summary(), "multigrid setups: 2 in 2 solves, 1 within a solve (the kept "
                                  "hierarchy stopped short)");
+}
+TEST(SmoothedAggregation, autoTakesTheMultigridFromItsSize)
+{
+    // preconditioner auto: below autoMultigridUnknowns the diagonal one (Jacobi's iterations),
+    // from there the multigrid (a few); both reach the tolerance, and the summary says which
+    // was taken at how many unknowns.
+    const Tank tank(14, 7);
+    const auto& A = tank.system.matrix();
+    const auto solveWith = [&](int autoMultigridUnknowns, std::string& summary)
+    {
+        auto solver = mps::makePressureSolver(mps::Dictionary::fromString(
+            "solver: PCG\npreconditioner: auto\ntolerance: 1e-8\nmaxIter: 1000\n"
+            "autoMultigridUnknowns: " + std::to_string(autoMultigridUnknowns), "mpsSolution"));
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+        const auto report = solver->solve(A, tank.system.rhs(), x);
+        EXPECT_TRUE(report.converged);
+        EXPECT_LT((tank.system.rhs() - A * x).norm() / tank.system.rhs().norm(), 1.01e-8);
+        summary = solver->summary();
+        return report.iterations;
+    };
+    const std::string rows = std::to_string(A.rows());
+    std::string below, from;
+    const int diagonal = solveWith(static_cast<int>(A.rows()) + 1, below);
+    const int multigrid = solveWith(static_cast<int>(A.rows()), from);
+    EXPECT_EQ(below, "auto preconditioner: diagonal (" + rows + " unknowns at the first solve)");
+    EXPECT_EQ(from, "auto preconditioner: multigrid (" + rows + " unknowns at the first solve); "
+                    "multigrid setups: 1 in 1 solves, 0 within a solve (the kept hierarchy "
+                    "stopped short)");
+    EXPECT_EQ(diagonal, jacobi(tank.system, 1e-8).iterations);
+    EXPECT_LT(multigrid, diagonal / 2);
 }
 } // namespace
