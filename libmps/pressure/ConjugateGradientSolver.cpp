@@ -209,8 +209,8 @@ public:
     {
         if (!chosen_ && A.rows() > 0)
         {
-            multigrid_ = A.rows() >= autoMultigridUnknowns_;
-            if (multigrid_)
+            firstUnknowns_ = A.rows();
+            if (multigridTaken())
             {
                 chosen_ = std::make_unique<MultigridConjugateGradientSolver>(tolerance_, maxIter_,
                                                                              setupInterval_);
@@ -220,7 +220,6 @@ public:
             {
                 chosen_ = std::make_unique<ConjugateGradientSolver>(true, tolerance_, maxIter_);
             }
-            firstUnknowns_ = A.rows();
         }
         return chosen_ ? chosen_->solve(A, b, x) : SolverReport{};
     }
@@ -243,8 +242,7 @@ public:
     {
         return format("PCG (auto preconditioner: diagonal below %ld unknowns, else multigrid set "
                       "up every %d steps; tolerance %g, maxIter %d)",
-                      autoMultigridUnknowns_, setupInterval_, tolerance_,
-                      maxIter_);
+                      autoMultigridUnknowns_, setupInterval_, tolerance_, maxIter_);
     }
 
     std::string summary() const override
@@ -255,18 +253,19 @@ public:
         }
         const std::string chose =
             format("auto preconditioner: %s (%ld unknowns at the first solve)",
-                   multigrid_ ? "multigrid" : "diagonal", static_cast<long>(firstUnknowns_));
+                   multigridTaken() ? "multigrid" : "diagonal", static_cast<long>(firstUnknowns_));
         const std::string more = chosen_->summary();
         return more.empty() ? chose : chose + "; " + more;
     }
 
 private:
+    bool multigridTaken() const { return firstUnknowns_ >= autoMultigridUnknowns_; }
+
     double tolerance_;
     int maxIter_;
     int setupInterval_;
     long autoMultigridUnknowns_;
-    bool multigrid_ = false;
-    Eigen::Index firstUnknowns_ = 0;
+    Eigen::Index firstUnknowns_ = 0; // of the first solve, which chose
     std::vector<Label> ids_;
     std::unique_ptr<PressureSolver> chosen_;
 };
