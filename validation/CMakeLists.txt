@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Validation scripts that run in CI (label `validation`): short, with pass/fail bounds.
+# Validation scripts that run in CI (label `validation`): short, with pass/fail bounds; and the
+# checks of the scripts' own bookkeeping (label `quick`).
 add_test(NAME reliability_killRestart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reliability/killRestart -kills 10
                  -dest ${CMAKE_CURRENT_BINARY_DIR}/killRestart)
@@ -28,3 +29,9 @@ set_tests_properties(stability_shortSloshingTutorial PROPERTIES
     ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
     LABELS validation
     TIMEOUT 300)
+add_test(NAME stability_resultStore
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stability/testResultStore)
+set_tests_properties(stability_resultStore PROPERTIES
+    ENVIRONMENT "MPS_BUILD_DIR=${PROJECT_BINARY_DIR};MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}"
+    LABELS quick
+    TIMEOUT 120)

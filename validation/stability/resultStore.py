@@ -5,9 +5,11 @@ same time (--store), merged for the table. A run lives in one file only."""
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
-import atomicWrite
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "damBreak"))  # atomicWrite
+import atomicWrite  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results"
 

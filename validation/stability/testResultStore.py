@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Checks of the stability study's bookkeeping (ctest stability_resultStore, label quick): a run
+lives in one results*.json (save_row moves it, all_rows refuses one found in two files), and
+sloshing.png is drawn from the curves the rows store, or left as it is when a row has none."""
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import resultStore  # noqa: E402
+import stabilityMatrix  # noqa: E402
+
+
+def use_results(folder: Path) -> None:
+    resultStore.RESULTS = folder
+    stabilityMatrix.RESULTS = folder
+
+
+def check_store(folder: Path) -> None:
+    (folder / "results.json").write_text(json.dumps([{"name": "a", "v": 1}, {"name": "b", "v": 1}]))
+    (folder / "results-x.json").write_text(json.dumps([{"name": "c", "v": 1}]))
+    rows = resultStore.save_row(folder / "results-x.json", [{"name": "c", "v": 1}],
+                                {"name": "a", "v": 2})
+    assert json.loads((folder / "results.json").read_text()) == [{"name": "b", "v": 1}]
+    assert json.loads((folder / "results-x.json").read_text()) == [{"name": "c", "v": 1},
+                                                                   {"name": "a", "v": 2}]
+    merged = sorted((r["name"], r["v"]) for r in resultStore.all_rows(rows))
+    assert merged == [("a", 2), ("b", 1), ("c", 1)], merged
+    (folder / "results-y.json").write_text(json.dumps([{"name": "c", "v": 3}]))
+    try:
+        resultStore.all_rows(rows)
+    except SystemExit as refusal:
+        assert "results-x.json" in str(refusal) and "results-y.json" in str(refusal), refusal
+    else:
+        raise AssertionError("a run in two results files was not refused")
+
+
+def check_curve() -> None:
+    # A linear difference over 5 s sampled at 2e-4 s: every 0.01 s from 0 to 5, exact to the
+    # 5 significant digits kept.
+    t = np.arange(0, 5.0 + 1e-9, 2e-4)
+    heights = np.c_[t, 0.2 + 0.001 * t, 0.2 - 0.001 * t]
+    times, differences = stabilityMatrix.sloshing_curve(heights)
+    assert len(times) == 501 and times[0] == 0 and abs(times[-1] - 5) < 1e-9, (len(times), times[-1])
+    expected = 0.002 * np.array(times)
+    assert np.allclose(differences, expected, rtol=1e-4, atol=1e-12), differences[:3]
+
+
+def check_plot(folder: Path) -> None:
+    row = {"name": "sloshing-x", "case": "sloshing", "ran": True, "schemes": "current",
+           "spacing": 0.005, "period_theory": 0.742,
+           "sloshing_curve": [[0.0, 0.01, 0.02], [0.02, 0.019, 0.018]]}
+    work = folder / "no-run-folders"
+    stabilityMatrix.sloshing_plot(work, [row])
+    png = folder / "sloshing.png"
+    assert png.is_file() and png.stat().st_size > 0, "sloshing.png not drawn from the rows"
+    before = png.read_bytes()
+    # A row measured before the curves were stored, and whose folder is gone: the plot stays.
+    old = {key: value for key, value in row.items() if key != "sloshing_curve"}
+    old["name"] = "sloshing-old"
+    stabilityMatrix.sloshing_plot(work, [row, old])
+    assert png.read_bytes() == before, "sloshing.png replaced by a plot without the old row"
+
+
+def main() -> int:
+    with tempfile.TemporaryDirectory() as scratch:
+        folder = Path(scratch)
+        use_results(folder)
+        check_store(folder)
+        check_curve()
+        check_plot(folder)
+    print("resultStore: move, merge, refusal, curve and plot checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
