@@ -188,12 +188,13 @@ private:
 
 //- `preconditioner: auto`: the diagonal one below autoMultigridUnknowns unknowns (default
 //  100,000), the multigrid set up every multigridSetupInterval steps (10 unless given) from
-//  there, chosen at the first solve and kept for the run. benchmarks/README.md (Scaling,
-//  damBreak from rest, 2 threads): Jacobi is the faster to L/20 (17,000 unknowns; also
-//  flowing), the two are level at L/30 (about 60,000), and the multigrid is 1.6 times faster at
-//  L/45 (190,000) and 2.2 at L/60 (440,000), where Jacobi's iterations (150 to 200 a step) have
-//  grown like 1/l0. Where the two cross depends on the caches (both solvers slow down as their
-//  matrices leave them), so the size is a key.
+//  there, chosen at the first solve and kept for the run. benchmarks/README.md (Scaling and
+//  The kept estimate, damBreak, 2 threads): Jacobi is as fast or faster to L/30 (56,000
+//  unknowns; at L/20, 17,000, the multigrid is 5-8 % faster only through the impact, where
+//  Jacobi needs 83 iterations a step), and the multigrid is 1.6 times faster at L/45 (190,000)
+//  and 2.2 at L/60 (440,000), where Jacobi's iterations (150 to 200 a step) have grown like
+//  1/l0. The threshold takes the multigrid where it clearly wins. Where the two cross depends
+//  on the caches (both solvers slow down as their matrices leave them), so the size is a key.
 class AutoConjugateGradientSolver : public PressureSolver
 {
 public:
