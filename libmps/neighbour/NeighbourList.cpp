@@ -8,18 +8,17 @@
 
 namespace mps
 {
-void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, Scalar radius,
-                          const std::vector<char>& hasRow)
+//- Sizes the list for n particles and fills its blocks of rows in parallel, each into its own
+//  buffer, which then holds its rows: fillRow(i, buffer, used) appends row i's pairs at
+//  buffer[used], growing the buffer as it needs, and moves used on.
+template<class FillRow>
+void NeighbourList::fillBlocks(std::size_t n, Scalar radius, FillRow&& fillRow)
 {
     radius_ = radius;
-    const std::size_t n = x.size();
     size_ = n;
     const std::size_t blocks = (n + rowsPerBlock - 1) / rowsPerBlock;
     blockPairs_.resize(blocks);
     begin_.resize(n + blocks);
-    const Scalar radius2 = radius * radius;
-
-    // Each block of rows searches into its own buffer, which then holds its rows.
     parallelFor(blocks, [&](std::size_t b)
     {
         // Filled through a vector on this thread's stack, swapped in and out: the headers of
@@ -33,72 +32,73 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
         for (std::size_t i = b * rowsPerBlock; i < end; ++i)
         {
             begin_[i + b] = static_cast<std::uint32_t>(used);
-            if (!hasRow[i])
-            {
-                continue;
-            }
-            const Vector xi = x[i];
-            cells.forEachCandidateRun(xi, [&](const std::uint32_t* first, const std::uint32_t* last)
-            {
-                const std::size_t candidates = static_cast<std::size_t>(last - first);
-                if (used + candidates > buffer.size())
-                {
-                    buffer.resize(2 * (used + candidates));
-                }
-                // Every candidate is written and the end moves on only for a neighbour: no
-                // branch to mispredict on the one in three candidates that is in reach. The
-                // entry holds r^2 until the row is complete.
-                Neighbour* out = buffer.data() + used;
-                for (const std::uint32_t* p = first; p < last; ++p)
-                {
-                    const std::uint32_t j = *p;
-                    const Scalar r2 = (x[j] - xi).squaredNorm();
-                    *out = {j, r2};
-                    out += (r2 < radius2) & (j != i);
-                }
-                used = static_cast<std::size_t>(out - buffer.data());
-            });
-            for (std::size_t e = begin_[i + b]; e < used; ++e)
-            {
-                buffer[e].r = std::sqrt(buffer[e].r);
-            }
+            fillRow(i, buffer, used);
         }
         begin_[end + b] = static_cast<std::uint32_t>(used);
         buffer.swap(blockPairs_[b]);
     });
 }
 
+namespace
+{
+//- Room in buffer for `more` entries after the first `used`.
+void reserveAfter(std::vector<Neighbour>& buffer, std::size_t used, std::size_t more)
+{
+    if (used + more > buffer.size())
+    {
+        buffer.resize(2 * (used + more));
+    }
+}
+} // namespace
+
+void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, Scalar radius,
+                          const std::vector<char>& hasRow)
+{
+    const Scalar radius2 = radius * radius;
+    fillBlocks(x.size(), radius,
+               [&](std::size_t i, std::vector<Neighbour>& buffer, std::size_t& used)
+    {
+        if (!hasRow[i])
+        {
+            return;
+        }
+        const std::size_t rowBegin = used;
+        const Vector xi = x[i];
+        cells.forEachCandidateRun(xi, [&](const std::uint32_t* first, const std::uint32_t* last)
+        {
+            reserveAfter(buffer, used, static_cast<std::size_t>(last - first));
+            // Every candidate is written and the end moves on only for a neighbour: no branch
+            // to mispredict on the one in three candidates that is in reach. The entry holds
+            // r^2 until the row is complete.
+            Neighbour* out = buffer.data() + used;
+            for (const std::uint32_t* p = first; p < last; ++p)
+            {
+                const std::uint32_t j = *p;
+                const Scalar r2 = (x[j] - xi).squaredNorm();
+                *out = {j, r2};
+                out += (r2 < radius2) & (j != i);
+            }
+            used = static_cast<std::size_t>(out - buffer.data());
+        });
+        for (std::size_t e = rowBegin; e < used; ++e)
+        {
+            buffer[e].r = std::sqrt(buffer[e].r);
+        }
+    });
+}
+
 void NeighbourList::keepWithin(const NeighbourList& from, Scalar radius)
 {
-    radius_ = radius;
-    const std::size_t n = from.size();
-    size_ = n;
-    const std::size_t blocks = from.blockPairs_.size();
-    blockPairs_.resize(blocks);
-    begin_.resize(from.begin_.size());
-    parallelFor(blocks, [&](std::size_t b)
+    fillBlocks(from.size(), radius,
+               [&](std::size_t i, std::vector<Neighbour>& buffer, std::size_t& used)
     {
-        std::vector<Neighbour> buffer; // as in build: no shared cache lines between threads
-        buffer.swap(blockPairs_[b]);
-        const std::size_t end = std::min(n, (b + 1) * rowsPerBlock);
-        const std::size_t pairs = from.begin_[end + b];
-        if (buffer.size() < pairs)
+        const std::span<const Neighbour> row = from[i];
+        reserveAfter(buffer, used, row.size());
+        for (const Neighbour& nb : row)
         {
-            buffer.resize(pairs);
+            buffer[used] = nb;
+            used += nb.r < radius;
         }
-        const Neighbour* in = from.blockPairs_[b].data();
-        std::size_t used = 0;
-        for (std::size_t i = b * rowsPerBlock; i < end; ++i)
-        {
-            begin_[i + b] = static_cast<std::uint32_t>(used);
-            for (std::size_t e = from.begin_[i + b]; e < from.begin_[i + b + 1]; ++e)
-            {
-                buffer[used] = in[e];
-                used += in[e].r < radius;
-            }
-        }
-        begin_[end + b] = static_cast<std::uint32_t>(used);
-        buffer.swap(blockPairs_[b]);
     });
 }
 

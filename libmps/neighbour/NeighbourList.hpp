@@ -54,6 +54,8 @@ public:
     static constexpr std::size_t rowsPerBlock = 512;
 
 private:
+    template<class FillRow>
+    void fillBlocks(std::size_t n, Scalar radius, FillRow&& fillRow);
     template<class Predicate>
     void updateDistancesWhere(const std::vector<Vector>& x, Predicate&& update);
 
