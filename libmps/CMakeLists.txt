@@ -10,6 +10,9 @@ foreach(module ${mpsModules})
 endforeach()
 
 add_library(mps STATIC ${mpsSources})
+# The neighbour search's two versions must give the same distances bit for bit
+# (neighbour/neighboursInReach.hpp): no multiply-add fused in one and not the other.
+set_source_files_properties(neighbour/neighboursInReach.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(mps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mps
     PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp

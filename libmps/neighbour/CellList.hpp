@@ -15,6 +15,21 @@
 
 namespace mps
 {
+//- The candidates of one row of cells along x: particle indices [first, last) in cell order.
+struct CandidateRun
+{
+    const std::uint32_t* first;
+    const std::uint32_t* last;
+};
+
+//- All the candidate runs around a position (at most 5 x 5 rows of cells), and their total.
+struct CandidateRuns
+{
+    std::array<CandidateRun, 25> run;
+    int count = 0;
+    std::size_t candidates = 0;
+};
+
 class CellList
 {
 public:
@@ -23,6 +38,9 @@ public:
     void build(const std::vector<Vector>& x, Scalar radius, int dimension);
 
     static constexpr int cellsPerRadius = 2;
+    static_assert(std::tuple_size_v<decltype(CandidateRuns::run)> ==
+                      (2 * cellsPerRadius + 1) * (2 * cellsPerRadius + 1),
+                  "a run for each row of cells around a particle");
 
     //- Particle indices sorted by cell (stable): a permutation of 0..n-1.
     const std::vector<std::uint32_t>& order() const { return sorted_; }
@@ -49,6 +67,19 @@ public:
         {
             f(sorted_.data() + cellStart_[firstCell], sorted_.data() + cellStart_[lastCell + 1]);
         });
+    }
+
+    //- The runs of forEachCandidateRun as a list: for loops that cannot take a lambda (the
+    //  vector search, compiled for another instruction set than its caller).
+    CandidateRuns candidateRuns(const Vector& xi) const
+    {
+        CandidateRuns runs;
+        forEachCandidateRun(xi, [&](const std::uint32_t* first, const std::uint32_t* last)
+        {
+            runs.run[runs.count++] = {first, last};
+            runs.candidates += static_cast<std::size_t>(last - first);
+        });
+        return runs;
     }
 
     template<class Function>

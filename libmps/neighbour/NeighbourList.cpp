@@ -2,9 +2,9 @@
 #include "neighbour/NeighbourList.hpp"
 
 #include "core/Parallel.hpp"
+#include "neighbour/neighboursInReach.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace mps
 {
@@ -55,6 +55,7 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
                           const std::vector<char>& hasRow)
 {
     const Scalar radius2 = radius * radius;
+    const NeighboursInReach neighboursInReach = fastestNeighboursInReach(x.size());
     fillBlocks(x.size(), radius,
                [&](std::size_t i, std::vector<Neighbour>& buffer, std::size_t& used)
     {
@@ -62,28 +63,12 @@ void NeighbourList::build(const std::vector<Vector>& x, const CellList& cells, S
         {
             return;
         }
-        const std::size_t rowBegin = used;
-        const Vector xi = x[i];
-        cells.forEachCandidateRun(xi, [&](const std::uint32_t* first, const std::uint32_t* last)
-        {
-            reserveAfter(buffer, used, static_cast<std::size_t>(last - first));
-            // Every candidate is written and the end moves on only for a neighbour: no branch
-            // to mispredict on the one in three candidates that is in reach. The entry holds
-            // r^2 until the row is complete.
-            Neighbour* out = buffer.data() + used;
-            for (const std::uint32_t* p = first; p < last; ++p)
-            {
-                const std::uint32_t j = *p;
-                const Scalar r2 = (x[j] - xi).squaredNorm();
-                *out = {j, r2};
-                out += (r2 < radius2) & (j != i);
-            }
-            used = static_cast<std::size_t>(out - buffer.data());
-        });
-        for (std::size_t e = rowBegin; e < used; ++e)
-        {
-            buffer[e].r = std::sqrt(buffer[e].r);
-        }
+        const CandidateRuns runs = cells.candidateRuns(x[i]);
+        reserveAfter(buffer, used, runs.candidates + neighboursInReachSlack);
+        Neighbour* const rowBegin = buffer.data() + used;
+        used += static_cast<std::size_t>(
+            neighboursInReach(x.data(), static_cast<std::uint32_t>(i), radius2, runs, rowBegin) -
+            rowBegin);
     });
 }
 

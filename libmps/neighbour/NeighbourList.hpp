@@ -10,6 +10,7 @@
 //  per search at L/20, 3.5 % of a step.
 #include "core/Types.hpp"
 #include "neighbour/CellList.hpp"
+#include "neighbour/Neighbour.hpp"
 
 #include <cstdint>
 #include <span>
@@ -17,12 +18,6 @@
 
 namespace mps
 {
-struct Neighbour
-{
-    std::uint32_t j;
-    Scalar r;
-};
-
 class NeighbourList
 {
 public:
