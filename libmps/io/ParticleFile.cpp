@@ -75,7 +75,8 @@ void checkConsistent(const std::filesystem::path& file, const Particles& particl
     const std::size_t n = particles.size();
     if (particles.velocity.size() != n || particles.pressure.size() != n ||
         particles.numberDensity.size() != n || particles.type.size() != n ||
-        particles.id.size() != n)
+        particles.id.size() != n ||
+        (!particles.unclippedPressure.empty() && particles.unclippedPressure.size() != n))
     {
         throw Error(file.string() + ": cannot write particles whose arrays differ in length");
     }
@@ -101,6 +102,11 @@ vtkSmartPointer<vtkUnstructuredGrid> toGrid(const Particles& particles, double t
     pointData->AddArray(scalarArray<vtkDoubleArray>("numberDensity", particles.numberDensity));
     pointData->AddArray(scalarArray<vtkIntArray>("type", particles.type));
     pointData->AddArray(scalarArray<vtkTypeInt64Array>("id", particles.id));
+    if (!particles.unclippedPressure.empty())
+    {
+        pointData->AddArray(
+            scalarArray<vtkDoubleArray>("unclippedPressure", particles.unclippedPressure));
+    }
 
     // TimeValue is the field-data name ParaView reads as the time of a lone .vtu file.
     grid->GetFieldData()->AddArray(scalarArray<vtkDoubleArray>("TimeValue", std::vector{time}));
@@ -180,6 +186,12 @@ ParticleState readParticles(const std::filesystem::path& file)
     particles.numberDensity = in.scalars("numberDensity");
     particles.type = in.types("type");
     particles.id = in.labels("id");
+    // Written only where the pressure is clipped: a restart then starts its first solve from
+    // the same guess as the uninterrupted run.
+    if (in.hasPointArray("unclippedPressure"))
+    {
+        particles.unclippedPressure = in.scalars("unclippedPressure");
+    }
 
     const auto time = in.fieldValue("TimeValue");
     if (!time)

@@ -111,6 +111,11 @@ std::optional<double> VtuArrayReader::fieldValue(const char* name) const
     return finite(data->GetComponent(0, 0), name, 0);
 }
 
+bool VtuArrayReader::hasPointArray(const char* name) const
+{
+    return grid_->GetPointData()->GetAbstractArray(name) != nullptr;
+}
+
 vtkDataArray* VtuArrayReader::pointArray(const char* name, int components) const
 {
     vtkAbstractArray* array = grid_->GetPointData()->GetAbstractArray(name);

@@ -31,6 +31,9 @@ public:
     //- Integer arrays only, read without passing through double (ids above 2^53 survive).
     std::vector<Label> labels(const char* name) const;
 
+    //- True when the file has a point array of this name (for arrays a file may leave out).
+    bool hasPointArray(const char* name) const;
+
     //- The single value of a field-data array; nullopt if it is absent.
     std::optional<double> fieldValue(const char* name) const;
 

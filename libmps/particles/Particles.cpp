@@ -13,6 +13,10 @@ void Particles::reserve(std::size_t n)
     numberDensity.reserve(n);
     type.reserve(n);
     id.reserve(n);
+    if (!unclippedPressure.empty())
+    {
+        unclippedPressure.reserve(n);
+    }
 }
 
 void Particles::resize(std::size_t n)
@@ -23,6 +27,10 @@ void Particles::resize(std::size_t n)
     numberDensity.resize(n, 0.0);
     type.resize(n, ParticleType::fluid);
     id.resize(n, 0);
+    if (!unclippedPressure.empty())
+    {
+        unclippedPressure.resize(n, 0.0);
+    }
 }
 
 void Particles::add(const Vector& x, ParticleType t)
@@ -35,6 +43,10 @@ void Particles::add(const Vector& x, ParticleType t)
     numberDensity.push_back(0.0);
     type.push_back(t);
     id.push_back(next);
+    if (!unclippedPressure.empty())
+    {
+        unclippedPressure.push_back(0.0);
+    }
 }
 
 namespace
@@ -62,6 +74,10 @@ void permuteAll(Particles& particles, std::span<const Index> order)
     permuteArray(particles.numberDensity, order);
     permuteArray(particles.type, order);
     permuteArray(particles.id, order);
+    if (!particles.unclippedPressure.empty())
+    {
+        permuteArray(particles.unclippedPressure, order);
+    }
 }
 } // namespace
 
@@ -93,6 +109,7 @@ void copyParticles(const Particles& from, Particles& to)
     copyArray(from.numberDensity, to.numberDensity);
     copyArray(from.type, to.type);
     copyArray(from.id, to.id);
+    copyArray(from.unclippedPressure, to.unclippedPressure);
 }
 
 Scalar maxFluidSpeed(const Particles& particles)

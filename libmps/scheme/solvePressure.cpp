@@ -68,7 +68,14 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
                      {schemes_.gradient, schemes_.projectionStabilization,
                       schemes_.sourceRelaxation * parameters_.rho / dt});
     report.unknowns = system_.unknownCount();
-    system_.gather(particles.pressure, pressureUnknowns_);
+    // Warm start from the last solution: with the clip, the one before it (the clipped one is
+    // further from the next solution near the surface, where P < 0 was set to 0).
+    const bool clip = schemes_.clipNegativePressure;
+    if (clip && particles.unclippedPressure.size() != n)
+    {
+        particles.unclippedPressure = particles.pressure; // the first step, or an older file
+    }
+    system_.gather(clip ? particles.unclippedPressure : particles.pressure, pressureUnknowns_);
     if (solver_->wantsUnknownIds())
     {
         unknownIds_.resize(system_.unknownCount());
@@ -83,12 +90,13 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     start = wallClock();
     report.solver = solver_->solve(system_.matrix(), system_.rhs(), pressureUnknowns_);
     // Dirichlet and dummy particles: P = 0; unknowns: the solution.
-    std::fill(particles.pressure.begin(), particles.pressure.end(), 0.0);
-    system_.scatter(pressureUnknowns_, particles.pressure);
-    if (schemes_.clipNegativePressure)
+    std::vector<Scalar>& solution = clip ? particles.unclippedPressure : particles.pressure;
+    std::fill(solution.begin(), solution.end(), 0.0);
+    system_.scatter(pressureUnknowns_, solution);
+    if (clip)
     {
         parallelFor(n, [&](std::size_t i)
-                    { particles.pressure[i] = std::max(particles.pressure[i], 0.0); });
+                    { particles.pressure[i] = std::max(particles.unclippedPressure[i], 0.0); });
     }
     if (schemes_.dummyPressure == DummyPressure::nearestWall)
     {

@@ -54,6 +54,12 @@ void expectBitwiseEqual(const Particles& expected, const Particles& actual)
         EXPECT_EQ(actual.type[i], expected.type[i]);
         EXPECT_EQ(actual.id[i], expected.id[i]);
     }
+    ASSERT_EQ(actual.unclippedPressure.size(), expected.unclippedPressure.size());
+    for (std::size_t i = 0; i < expected.unclippedPressure.size(); ++i)
+    {
+        expectBitwiseEqual(expected.unclippedPressure[i], actual.unclippedPressure[i],
+                           "unclippedPressure");
+    }
 }
 } // namespace
 
@@ -78,6 +84,26 @@ TEST(ParticleFile, roundTripIsBitwiseIn3D)
     const ParticleState read = readParticles(file);
     EXPECT_EQ(read.time, 2.8);
     expectBitwiseEqual(mixedSet(3), read.particles);
+}
+
+TEST(ParticleFile, unclippedPressureRoundTripsWhereThereIsOne)
+{
+    // A clipped run's file keeps the solution before the clip (a restart's first guess); an
+    // unclipped run's file has no such array, and reads back without one.
+    const TempFolder folder;
+    Particles clipped = mixedSet(3);
+    clipped.unclippedPressure = {-1.0 / 3.0, -0.0, 5e-324, -1e300};
+    writeParticles(folder / "clipped.vtu", clipped, 0.1);
+    expectBitwiseEqual(clipped, readParticles(folder / "clipped.vtu").particles);
+    EXPECT_NE(readText(folder / "clipped.vtu").find("Name=\"unclippedPressure\""),
+              std::string::npos);
+
+    writeParticles(folder / "plain.vtu", mixedSet(3), 0.1);
+    EXPECT_TRUE(readParticles(folder / "plain.vtu").particles.unclippedPressure.empty());
+    EXPECT_EQ(readText(folder / "plain.vtu").find("unclippedPressure"), std::string::npos);
+
+    clipped.unclippedPressure.pop_back();
+    EXPECT_THROW(writeParticles(folder / "short.vtu", clipped, 0), Error);
 }
 
 TEST(ParticleFile, emptySetRoundTrips)
