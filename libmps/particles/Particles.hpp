@@ -27,7 +27,8 @@ struct Particles
     std::vector<ParticleType> type;
     std::vector<Label> id;
     //- The pressure equation's solution before `negativePressure: clip` set P < 0 to 0: the
-    //  next solve's first guess (13 % fewer PCG iterations at L/20 than the clipped pressure).
+    //  next solve's first guess (fewer PCG iterations than from the clipped pressure: at L/20
+    //  13 % from 0.4 to 0.5 s, 4 % over the run to 1.0 s).
     //  Empty, or one value per particle; empty when nothing is clipped.
     std::vector<Scalar> unclippedPressure;
 
