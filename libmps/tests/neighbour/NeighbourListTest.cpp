@@ -5,11 +5,12 @@
 #include "neighbour/CellList.hpp"
 #include "neighbour/NeighbourList.hpp"
 
+#include "JitteredLattice.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <utility>
 #include <vector>
 
@@ -17,20 +18,7 @@ namespace
 {
 using mps::Vector;
 
-std::vector<Vector> lattice(int nx, int ny, int nz, double l0, double jitter, unsigned seed)
-{
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<double> move(-jitter, jitter);
-    std::vector<Vector> x;
-    for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i)
-            {
-                x.emplace_back(i * l0 + move(random), j * l0 + move(random),
-                               nz > 1 ? k * l0 + move(random) : 0.0);
-            }
-    return x;
-}
+using mps::test::jitteredLattice;
 
 //- Every row of the list against the pairs found by testing all j, in the same (index) order
 //  the list uses after reordering by cell: compared as sets of j with their distances.
@@ -74,28 +62,28 @@ void expectSamePairsAsAllPairs(const std::vector<Vector>& x, double radius, int 
 
 TEST(NeighbourList, jitteredCloudIn3dMatchesAllPairs)
 {
-    expectSamePairsAsAllPairs(lattice(12, 9, 10, 0.01, 0.004, 1), 0.021, 3);
+    expectSamePairsAsAllPairs(jitteredLattice(12, 9, 10, 0.01, 0.004, 1), 0.021, 3);
 }
 
 TEST(NeighbourList, exactLatticeAtTheRadiusMatchesAllPairs)
 {
     // Radius 2 l0: the cells are exactly l0 wide, so every point lies on a cell face and the
     // second neighbours along the axes sit at exactly the radius (excluded: r < radius).
-    expectSamePairsAsAllPairs(lattice(9, 8, 7, 0.01, 0.0, 2), 0.02, 3);
-    expectSamePairsAsAllPairs(lattice(9, 8, 7, 0.01, 0.0, 2), 0.021, 3);
+    expectSamePairsAsAllPairs(jitteredLattice(9, 8, 7, 0.01, 0.0, 2), 0.02, 3);
+    expectSamePairsAsAllPairs(jitteredLattice(9, 8, 7, 0.01, 0.0, 2), 0.021, 3);
 }
 
 TEST(NeighbourList, planeIn2dMatchesAllPairs)
 {
-    expectSamePairsAsAllPairs(lattice(30, 25, 1, 0.01, 0.003, 3), 0.021, 2);
-    expectSamePairsAsAllPairs(lattice(20, 20, 1, 0.01, 0.0, 4), 0.02, 2);
+    expectSamePairsAsAllPairs(jitteredLattice(30, 25, 1, 0.01, 0.003, 3), 0.021, 2);
+    expectSamePairsAsAllPairs(jitteredLattice(20, 20, 1, 0.01, 0.0, 4), 0.02, 2);
 }
 
 TEST(NeighbourList, eachInteriorLatticeParticleHasTheLatticeCount)
 {
     // 3D lattice at radius 2.1 l0: 6 + 12 + 8 + 6 = 32 neighbours (distances 1, sqrt 2,
     // sqrt 3, 2) for a particle two layers inside.
-    const std::vector<Vector> x = lattice(7, 7, 7, 0.01, 0.0, 5);
+    const std::vector<Vector> x = jitteredLattice(7, 7, 7, 0.01, 0.0, 5);
     mps::CellList cells;
     cells.build(x, 0.021, 3);
     mps::NeighbourList list;
@@ -109,7 +97,7 @@ namespace
 {
 TEST(NeighbourList, updatingTheMovedParticlesPairsEqualsUpdatingAll)
 {
-    std::vector<Vector> x = lattice(8, 7, 6, 0.01, 0.003, 6);
+    std::vector<Vector> x = jitteredLattice(8, 7, 6, 0.01, 0.003, 6);
     mps::CellList cells;
     cells.build(x, 0.021, 3);
     const std::vector<char> rows(x.size(), 1);
@@ -143,7 +131,7 @@ TEST(NeighbourList, keptWithinASmallerRadiusIsTheListAtThatRadius)
     // wide row that are closer than 2.1 l0, in the wide row's order and with its distances, and
     // as a set exactly those a test of every pair finds; a row the wide list left empty (no
     // row wanted) stays empty.
-    const std::vector<Vector> x = lattice(14, 11, 12, 0.01, 0.003, 7);
+    const std::vector<Vector> x = jitteredLattice(14, 11, 12, 0.01, 0.003, 7);
     mps::CellList cells;
     cells.build(x, 0.04, 3);
     std::vector<char> rows(x.size(), 1);

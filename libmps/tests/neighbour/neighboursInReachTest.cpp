@@ -6,31 +6,19 @@
 //  processor without AVX-512.
 #include "neighbour/neighboursInReach.hpp"
 
+#include "JitteredLattice.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstring>
-#include <random>
 #include <vector>
 
 namespace
 {
 using mps::Vector;
 
-std::vector<Vector> cloud(int nx, int ny, int nz, double l0, double jitter, unsigned seed)
-{
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<double> move(-jitter, jitter);
-    std::vector<Vector> x;
-    for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i)
-            {
-                x.emplace_back(i * l0 + move(random), j * l0 + move(random),
-                               nz > 1 ? k * l0 + move(random) : 0.0);
-            }
-    return x;
-}
+using mps::test::jitteredLattice;
 
 std::vector<mps::Neighbour> row(mps::NeighboursInReach version, const std::vector<Vector>& x,
                                 std::uint32_t i, double radius, const mps::CellList& cells)
@@ -89,15 +77,15 @@ TEST(neighboursInReach, vectorVersionGivesThePortablePairsBitForBit)
     {
         GTEST_SKIP() << "this processor has no AVX-512";
     }
-    const std::vector<Vector> jittered = cloud(13, 11, 9, 0.01, 0.004, 11);
+    const std::vector<Vector> jittered = jitteredLattice(13, 11, 9, 0.01, 0.004, 11);
     // The solver's radius: runs of about six candidates, one masked group each.
     EXPECT_GT(expectTheSameRows(jittered, 0.021, 3), 40 * jittered.size());
     // Five times the radius: runs of tens of candidates, whole groups and a partial last one.
     EXPECT_GT(expectTheSameRows(jittered, 0.05, 3), 400 * jittered.size());
     // An exact lattice at radius 2 l0: candidates at exactly the radius are left out by both.
-    const std::vector<Vector> lattice = cloud(9, 8, 7, 0.01, 0.0, 12);
+    const std::vector<Vector> lattice = jitteredLattice(9, 8, 7, 0.01, 0.0, 12);
     EXPECT_GT(expectTheSameRows(lattice, 0.02, 3), 20 * lattice.size());
-    const std::vector<Vector> plane = cloud(40, 30, 1, 0.01, 0.003, 13);
+    const std::vector<Vector> plane = jitteredLattice(40, 30, 1, 0.01, 0.003, 13);
     EXPECT_GT(expectTheSameRows(plane, 0.021, 2), 16 * plane.size());
 }
 } // namespace
