@@ -168,21 +168,24 @@ std::vector<Eigen::Triplet<double>> entriesOf(const mps::SparseMatrix& A)
     return entries;
 }
 
+//- The square matrix of size n with these entries (repeated ones added).
+mps::SparseMatrix matrixOf(Eigen::Index n, const std::vector<Eigen::Triplet<double>>& entries)
+{
+    mps::SparseMatrix M(n, n);
+    M.setFromTriplets(entries.begin(), entries.end());
+    return M;
+}
+
 //- B = Q A Q^T with row k of A as row order[k] of B: the same PPE with its unknowns renumbered.
 mps::SparseMatrix renumbered(const mps::SparseMatrix& A, const std::vector<int>& order)
 {
     std::vector<Eigen::Triplet<double>> entries;
-    for (Eigen::Index i = 0; i < A.rows(); ++i)
+    for (const auto& e : entriesOf(A))
     {
-        for (mps::SparseMatrix::InnerIterator it(A, i); it; ++it)
-        {
-            entries.emplace_back(order[static_cast<std::size_t>(i)],
-                                 order[static_cast<std::size_t>(it.col())], it.value());
-        }
+        entries.emplace_back(order[static_cast<std::size_t>(e.row())],
+                             order[static_cast<std::size_t>(e.col())], e.value());
     }
-    mps::SparseMatrix B(A.rows(), A.cols());
-    B.setFromTriplets(entries.begin(), entries.end());
-    return B;
+    return matrixOf(A.rows(), entries);
 }
 
 TEST(SmoothedAggregation, keptHierarchyFollowsTheUnknownsById)
@@ -251,8 +254,7 @@ TEST(SmoothedAggregation, uncoupledRowsStayOffTheCoarseLevels)
         entries.emplace_back(static_cast<int>(m + i), static_cast<int>(m + i),
                              T.coeff(0, 0) * (1.0 + 0.001 * static_cast<double>(i)));
     }
-    mps::SparseMatrix A(m + k, m + k);
-    A.setFromTriplets(entries.begin(), entries.end());
+    const mps::SparseMatrix A = matrixOf(m + k, entries);
     mps::SmoothedAggregation alone, together;
     alone.setup(T);
     together.setup(A);
@@ -297,9 +299,7 @@ mps::SparseMatrix withStiffChain(const mps::SparseMatrix& A, double c)
         entries.emplace_back(k, k + 1, -c);
         entries.emplace_back(k + 1, k, -c);
     }
-    mps::SparseMatrix B(A.rows(), A.cols());
-    B.setFromTriplets(entries.begin(), entries.end());
-    return B;
+    return matrixOf(A.rows(), entries);
 }
 
 TEST(SmoothedAggregation, keptHierarchyThatNoLongerFitsIsSetUpAnew)
