@@ -84,7 +84,7 @@ public:
         ++solves_;
         if (keep)
         {
-            multigrid_.remap(A, oldRows(), true);
+            multigrid_.remap(A, oldRows());
             ++stepsSinceSetup_;
         }
         else

@@ -72,14 +72,12 @@ public:
     //  kept neighbour (none: an empty row, the smoother alone acts on it). Any prolongator
     //  keeps the cycle symmetric positive definite. The solver keeps a hierarchy for a few
     //  steps this way (`multigridSetupInterval`, PressureSolver.hpp).
-    //  keepSpectralRadius: the finest level's smoother keeps the eigenvalue estimate of the
-    //  last setup (its 12 Lanczos products are about a tenth of a step at L/60) and takes only
-    //  the new diagonal. The degree-1 smoother then damps only while rho(D^-1 A) of the new
+    //  The finest level's smoother keeps the eigenvalue estimate of the last setup (its 12
+    //  Lanczos products are about a tenth of a step at L/60) and takes only the new diagonal. The degree-1 smoother then damps only while rho(D^-1 A) of the new
     //  matrix stays below 1.137 times that estimate (omega = 2 / (1.1 rho (1 + 1/30))); beyond
     //  it the cycle may stop being positive, which the caller must watch for (the CG stops,
     //  preconditionedConjugateGradient.hpp).
-    void remap(const SparseMatrix& A, const std::vector<int>& oldRowOf,
-               bool keepSpectralRadius = false);
+    void remap(const SparseMatrix& A, const std::vector<int>& oldRowOf);
 
     //- z = M^-1 r: one V-cycle from z = 0.
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);

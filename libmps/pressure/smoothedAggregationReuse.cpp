@@ -24,8 +24,7 @@ void SmoothedAggregation::refresh(const SparseMatrix& A)
     }
 }
 
-void SmoothedAggregation::remap(const SparseMatrix& A, const std::vector<int>& oldRowOf,
-                                bool keepSpectralRadius)
+void SmoothedAggregation::remap(const SparseMatrix& A, const std::vector<int>& oldRowOf)
 {
     if (levels_.size() < 2)
     {
@@ -74,6 +73,6 @@ void SmoothedAggregation::remap(const SparseMatrix& A, const std::vector<int>& o
     finest.r.resize(n);
     finest.d.resize(n);
     finest.A = &A;
-    fitSmoother(finest, keepSpectralRadius);
+    fitSmoother(finest, true); // the last setup's estimate (remap's comment)
 }
 } // namespace mps
