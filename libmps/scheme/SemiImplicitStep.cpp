@@ -26,7 +26,6 @@ SemiImplicitStep::SemiImplicitStep(MpsParameters parameters, SchemeSettings sche
                                    std::unique_ptr<PressureSolver> solver)
     : parameters_(std::move(parameters)), schemes_(std::move(schemes)), solver_(std::move(solver))
 {
-    separateNear_ = nearRadius() < parameters_.largestRadius();
 }
 
 StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes& times)
@@ -56,7 +55,7 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
         neighbours_.updateDistances(particles.position, movedByCollision_);
         pressureCycle += account(particles, &EnergyBudget::collision, energy);
     }
-    if (separateNear_)
+    if (separateNear())
     {
         nearNeighbours_.keepWithin(neighbours_, nearRadius()); // after the collision's moves
     }

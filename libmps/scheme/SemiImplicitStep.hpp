@@ -99,8 +99,9 @@ private:
     //  its pairs within that radius (the paper's re_lap 4.0: a seventh of the pairs).
     const NeighbourList& nearNeighbours() const
     {
-        return separateNear_ ? nearNeighbours_ : neighbours_;
+        return separateNear() ? nearNeighbours_ : neighbours_;
     }
+    bool separateNear() const { return nearRadius() < parameters_.largestRadius(); }
     Scalar nearRadius() const
     {
         return std::max(parameters_.reNumberDensity, parameters_.reGradient);
@@ -109,7 +110,6 @@ private:
     CellList cells_;
     NeighbourList neighbours_; // to the largest radius
     NeighbourList nearNeighbours_;
-    bool separateNear_ = false;
     NearestWallPressure nearestWallPressure_; // dummyPressure: nearestWall
     PressurePoissonSystem system_;
     // Work arrays, sized once and reused every step.

@@ -75,7 +75,8 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     {
         particles.unclippedPressure = particles.pressure; // the first step, or an older file
     }
-    system_.gather(clip ? particles.unclippedPressure : particles.pressure, pressureUnknowns_);
+    std::vector<Scalar>& solution = clip ? particles.unclippedPressure : particles.pressure;
+    system_.gather(solution, pressureUnknowns_);
     if (solver_->wantsUnknownIds())
     {
         unknownIds_.resize(system_.unknownCount());
@@ -90,7 +91,6 @@ StepReport SemiImplicitStep::solvePressure(Particles& particles, Scalar dt, Phas
     start = wallClock();
     report.solver = solver_->solve(system_.matrix(), system_.rhs(), pressureUnknowns_);
     // Dirichlet and dummy particles: P = 0; unknowns: the solution.
-    std::vector<Scalar>& solution = clip ? particles.unclippedPressure : particles.pressure;
     std::fill(solution.begin(), solution.end(), 0.0);
     system_.scatter(pressureUnknowns_, solution);
     if (clip)
