@@ -112,13 +112,16 @@ SCHEMES: dict[str, tuple[str, dict]] = {
                                            "sourceTerm": "errorCompensating"}),
     "dist-HL": ("distribution with HL", {"surfaceDetection.type": "distribution",
                                          "pressureLaplacian": "higherOrder"}),
+    # A pinned at 2, as these sets were measured: the damBreak tutorial took A = 4 on
+    # 2026-12-21 for its front (tutorials/damBreak/README.md, "Particle shifting").
     "shifting": ("tutorial with the tutorial's particle shifting (Lind et al. 2012; A 2, "
-                 "0.2 l0)", {"shifting": KEEP}),
-    "dist-shift": ("distribution with the tutorial's particle shifting",
-                   {"surfaceDetection.type": "distribution", "shifting": KEEP}),
-    "dist05-shift": ("distribution with alpha 0.5 and the tutorial's particle shifting",
+                 "0.2 l0)", {"shifting": KEEP, "shifting.coefficient": 2}),
+    "dist-shift": ("distribution with the tutorial's particle shifting (A 2)",
+                   {"surfaceDetection.type": "distribution", "shifting": KEEP,
+                    "shifting.coefficient": 2}),
+    "dist05-shift": ("distribution with alpha 0.5 and the tutorial's particle shifting (A 2)",
                      {"surfaceDetection.type": "distribution", "surfaceDetection.alpha": 0.5,
-                      "shifting": KEEP}),
+                      "shifting": KEEP, "shifting.coefficient": 2}),
     "corrected": ("tutorial with the corrected gradient (moment matrix)",
                   {"gradient": "corrected"}),
     "dist-corrected": ("distribution with the corrected gradient",
