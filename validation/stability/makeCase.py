@@ -38,6 +38,10 @@ L = 0.146  # the paper's column width
 G = 9.8
 
 KEEP = "keep the tutorial's block"
+#: The tutorial's shifting block with A pinned at 2, as the sets that name it were measured: the
+#: damBreak tutorial took A = 4 on 2026-12-21 for its front (tutorials/damBreak/README.md,
+#: "Particle shifting").
+SHIFTING_AS_MEASURED = {"shifting": KEEP, "shifting.coefficient": 2}
 #: What every set but "current" starts from: the tutorials' schemes before this study.
 BASE = {"shifting": None, "surfaceDetection.type": "numberDensity", "surfaceDetection.alpha": 0.9,
         "xmpsReferenceDeltaT": None}
@@ -112,16 +116,13 @@ SCHEMES: dict[str, tuple[str, dict]] = {
                                            "sourceTerm": "errorCompensating"}),
     "dist-HL": ("distribution with HL", {"surfaceDetection.type": "distribution",
                                          "pressureLaplacian": "higherOrder"}),
-    # A pinned at 2, as these sets were measured: the damBreak tutorial took A = 4 on
-    # 2026-12-21 for its front (tutorials/damBreak/README.md, "Particle shifting").
     "shifting": ("tutorial with the tutorial's particle shifting (Lind et al. 2012; A 2, "
-                 "0.2 l0)", {"shifting": KEEP, "shifting.coefficient": 2}),
+                 "0.2 l0)", SHIFTING_AS_MEASURED),
     "dist-shift": ("distribution with the tutorial's particle shifting (A 2)",
-                   {"surfaceDetection.type": "distribution", "shifting": KEEP,
-                    "shifting.coefficient": 2}),
+                   {"surfaceDetection.type": "distribution", **SHIFTING_AS_MEASURED}),
     "dist05-shift": ("distribution with alpha 0.5 and the tutorial's particle shifting (A 2)",
                      {"surfaceDetection.type": "distribution", "surfaceDetection.alpha": 0.5,
-                      "shifting": KEEP, "shifting.coefficient": 2}),
+                      **SHIFTING_AS_MEASURED}),
     "corrected": ("tutorial with the corrected gradient (moment matrix)",
                   {"gradient": "corrected"}),
     "dist-corrected": ("distribution with the corrected gradient",
