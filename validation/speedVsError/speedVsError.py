@@ -53,7 +53,8 @@ ROWS: dict[str, tuple[str, dict, dict]] = {
                 {"mpsSchemes": {"xmpsEpsilon": 0}}, {}),
     "L15-lap4": ("L/15, Laplacian radius 4.0 l0 (the paper's) instead of 2.1",
                  {"mpsSchemes": {"radius.laplacian": 4.0}}, {}),
-    "L15-noShifting": ("L/15, no particle shifting (the paper's scheme) instead of A = 2",
+    "L15-noShifting": ("L/15, no particle shifting (the paper's scheme) instead of the "
+                       "tutorial's A = 4 (A = 2 before 2026-12-21)",
                        {}, {"mpsSchemes": ["shifting"]}),
     "L15-fixedDt": ("L/15, fixed dt = 1e-4 s (the paper's) instead of maxCo 0.2",
                     {"controlDict": {"deltaT": 1.0e-4}}, {"controlDict": ["maxCo"]}),
