@@ -96,6 +96,13 @@ void CellList::markCells(const std::vector<char>& flag)
         }
         marked_[cell] = any;
     });
+    // Serial: one add a cell, some 1e5 cells at L/20.
+    markedBefore_.resize(cellCount() + 1);
+    markedBefore_[0] = 0;
+    for (std::size_t cell = 0; cell < cellCount(); ++cell)
+    {
+        markedBefore_[cell + 1] = markedBefore_[cell] + static_cast<std::uint32_t>(marked_[cell]);
+    }
 }
 
 void CellList::adoptCellOrder()

@@ -82,18 +82,6 @@ public:
         return runs;
     }
 
-    template<class Function>
-    void forEachCellAround(const Vector& x, Function&& f) const
-    {
-        forEachRowOfCells(x, [&](std::size_t firstCell, std::size_t lastCell)
-        {
-            for (std::size_t cell = firstCell; cell <= lastCell; ++cell)
-            {
-                f(cell);
-            }
-        });
-    }
-
 private:
     //- Calls f(first, last) for each run of cells along x around position xi.
     template<class Function>
@@ -130,11 +118,14 @@ public:
     //- Marks the cells holding at least one particle with flag[i] != 0.
     void markCells(const std::vector<char>& flag);
     //- True when a cell around x (its own included) was marked: then a marked particle may
-    //  lie within one cell size of x; otherwise none does.
+    //  lie within one cell size of x; otherwise none does. A row of cells along x holds a
+    //  marked one when the counts of marked cells before its two ends differ: 25 lookups
+    //  instead of 125, for every wall particle of every step.
     bool markedAround(const Vector& x) const
     {
         bool found = false;
-        forEachCellAround(x, [&](std::size_t cell) { found = found || marked_[cell]; });
+        forEachRowOfCells(x, [&](std::size_t firstCell, std::size_t lastCell)
+                          { found = found || markedBefore_[lastCell + 1] != markedBefore_[firstCell]; });
         return found;
     }
 
@@ -159,5 +150,6 @@ private:
     std::vector<std::uint32_t> sorted_;
     std::vector<std::uint32_t> fill_;
     std::vector<char> marked_; // scatter positions, kept to avoid per-step allocation
+    std::vector<std::uint32_t> markedBefore_; // marked cells before each cell (cellCount + 1)
 };
 } // namespace mps
