@@ -125,7 +125,9 @@ public:
     {
         bool found = false;
         forEachRowOfCells(x, [&](std::size_t firstCell, std::size_t lastCell)
-                          { found = found || markedBefore_[lastCell + 1] != markedBefore_[firstCell]; });
+        {
+            found = found || markedBefore_[lastCell + 1] != markedBefore_[firstCell];
+        });
         return found;
     }
 
