@@ -151,7 +151,7 @@ private:
     std::vector<std::uint32_t> cellStart_;
     std::vector<std::uint32_t> sorted_;
     std::vector<std::uint32_t> fill_;
-    std::vector<char> marked_; // scatter positions, kept to avoid per-step allocation
+    std::vector<char> marked_; // a cell holds a flagged particle (markedBefore_ sums it)
     std::vector<std::uint32_t> markedBefore_; // marked cells before each cell (cellCount + 1)
 };
 } // namespace mps
