@@ -57,6 +57,8 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         "projectionStabilization", 0.0,
         Check<double>{[](const double& e) { return e >= 0 && e <= 10; }, "a number in [0, 10]"});
     s.checkProjection(dict);
+    s.viscousTerm =
+        mps::viscousTerm(dict.getWordOrDefault("viscousTerm", "atStart", viscousTermNames()));
     if (const auto collision = dict.optionalSubDict("collision"))
     {
         s.collision.enabled = true;
@@ -163,6 +165,8 @@ std::string SchemeSettings::summary() const
                          maxXmpsStepEpsilon)
                 : format("    velocity          XMPS, epsilon %.3g per step\n", xmpsEpsilon);
     text += format("    negativePressure  %s\n", clipNegativePressure ? "clip" : "keep");
+    text += format("    viscousTerm       %s\n",
+                   viscousTermNames()[static_cast<std::size_t>(viscousTerm)].c_str());
     text += collision.enabled ? format("    collision         distance %.3g l0, wallDistance %.3g l0, "
                                        "restitution %.3g\n",
                                        collision.distance, collision.wallDistance,

@@ -22,6 +22,8 @@
 //      xmpsEpsilon: 0.01        # XMPS velocity smoothing, eqs. (26)-(28); 0 = plain MPS
 //      xmpsReferenceDeltaT: 1.0e-4  # optional: epsilon is per step of this dt (see below)
 //      negativePressure: keep   # keep | clip (set P < 0 to 0 before the gradient)
+//      viscousTerm: atStart     # atStart | atPredicted: where step 1 takes nu lap u
+//                               # (scheme/viscousTerm.hpp)
 //      shifting:                # optional: particle shifting (particleShifting.hpp)
 //          coefficient: 2
 //          maxShift: 0.2
@@ -34,6 +36,7 @@
 #include "pressure/pressurePoissonSource.hpp"
 #include "pressure/wallPressure.hpp"
 #include "scheme/particleShifting.hpp"
+#include "scheme/viscousTerm.hpp"
 
 #include <string>
 
@@ -68,6 +71,7 @@ struct SchemeSettings
     Scalar xmpsReferenceDeltaT = 0;
     static constexpr Scalar maxXmpsStepEpsilon = 0.5;
     bool clipNegativePressure = false;
+    ViscousTerm viscousTerm = ViscousTerm::atStart;
     CollisionSettings collision;
     ShiftingSettings shifting;
 

@@ -32,7 +32,10 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
 {
     double start = wallClock();
     sortByCell(particles);
-    findNeighbours(particles, isFluid_);
+    if (viscousAtStart())
+    {
+        findNeighbours(particles, isFluid_); // the viscous term's pairs at r^n
+    }
     // The energy budget (energyBudget.hpp): each stage's change of the fluid's energy.
     Scalar energy = 0, pressureCycle = 0, shifting = 0;
     if (energyBudget_)
@@ -48,6 +51,13 @@ StepReport SemiImplicitStep::advance(Particles& particles, Scalar dt, PhaseTimes
     cells_.build(particles.position, parameters_.largestRadius(), parameters_.dimension);
     markActiveRows(particles);
     findNeighbours(particles, isActive_);
+    if (viscousAtPredicted())
+    {
+        lap(times.neighbours, start);
+        addViscousTerm(particles, dt); // step 1's u*, on the pairs at r*
+        pressureCycle += account(particles, &EnergyBudget::predict, energy);
+        lap(times.explicitPart, start);
+    }
     if (schemes_.collision.enabled)
     {
         collide(particles, neighbours_, schemes_.collision, parameters_.l0, dt, velocityWork_,

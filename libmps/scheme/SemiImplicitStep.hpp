@@ -3,6 +3,7 @@
 //- Description
 //  One semi-implicit MPS time step (SPEC section 3; Zhang & Wan 2011 section 2.2):
 //    1. predict      u* = u^n + dt (nu lap u^n + g),  r* = r^n + dt u*        (fluid only)
+//                    (lap at r^n, or at r* on the pressure's pairs: viscousTerm.hpp)
 //    2. number density n* at r*
 //    3. free surface  n* < beta n0  ->  P = 0
 //    4. pressure      A P^{n+1} = b, A = -<lap>, b from the source term
@@ -78,6 +79,15 @@ private:
     void markActiveRows(Particles& particles);
     void findNeighbours(const Particles& particles, const std::vector<char>& rows);
     void predict(Particles& particles, Scalar dt);
+    void addViscousTerm(Particles& particles, Scalar dt); // viscousTerm atPredicted
+    bool viscousAtStart() const
+    {
+        return parameters_.nu > 0 && schemes_.viscousTerm == ViscousTerm::atStart;
+    }
+    bool viscousAtPredicted() const
+    {
+        return parameters_.nu > 0 && schemes_.viscousTerm == ViscousTerm::atPredicted;
+    }
     std::size_t detectSurface(const Particles& particles);
     StepReport solvePressure(Particles& particles, Scalar dt, PhaseTimes& times);
     void correct(Particles& particles, Scalar dt);

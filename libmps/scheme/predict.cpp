@@ -1,15 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //- Step 1, the explicit part: viscosity and gravity give the temporary velocity u* and the
-//  temporary position r* of every fluid particle (Zhang & Wan 2011 section 2.2, steps i-ii).
+//  temporary position r* of every fluid particle (Zhang & Wan 2011 section 2.2, steps i-ii),
+//  with the viscous term at r^n or at r* (viscousTerm.hpp).
 #include "core/Parallel.hpp"
 #include "operators/laplacian.hpp"
 #include "scheme/SemiImplicitStep.hpp"
 
 namespace mps
 {
+//- With the viscous term at the start (or none): u* = u^n + dt (nu lap u^n + g) on the pairs
+//  at r^n, r* = r^n + dt u*. With it at r*: only the move r* = r^n + dt (u^n + dt g); u stays
+//  u^n for addViscousTerm.
 void SemiImplicitStep::predict(Particles& particles, Scalar dt)
 {
     const std::size_t n = particles.size();
+    const bool viscous = viscousAtStart();
+    const bool setVelocity = !viscousAtPredicted();
     copyArray(particles.position, positionOld_);
     velocityWork_.resize(n);
     // Walls and dummies have u = 0 in the Laplacian: the no-slip condition.
@@ -20,16 +26,45 @@ void SemiImplicitStep::predict(Particles& particles, Scalar dt)
             velocityWork_[i] = Vector::Zero();
             return;
         }
-        const Vector viscous =
-            parameters_.nu * laplacian(i, particles.velocity, neighbours_[i], parameters_);
-        velocityWork_[i] = particles.velocity[i] + dt * (viscous + parameters_.g);
+        const Vector viscousAcceleration =
+            viscous ? Vector(parameters_.nu *
+                             laplacian(i, particles.velocity, neighbours_[i], parameters_))
+                    : Vector::Zero();
+        velocityWork_[i] = particles.velocity[i] + dt * (viscousAcceleration + parameters_.g);
+    });
+    parallelFor(n, [&](std::size_t i)
+    {
+        if (isFluid_[i])
+        {
+            particles.position[i] += dt * velocityWork_[i];
+            if (setVelocity)
+            {
+                particles.velocity[i] = velocityWork_[i];
+            }
+        }
+    });
+}
+
+//- viscousTerm atPredicted, after the search at r*: u* = u^n + dt (nu lap u^n + g), the
+//  Laplacian over the pairs at r* (neighbours_ holds them, at the largest radius).
+void SemiImplicitStep::addViscousTerm(Particles& particles, Scalar dt)
+{
+    const std::size_t n = particles.size();
+    parallelFor(n, [&](std::size_t i)
+    {
+        if (isFluid_[i])
+        {
+            velocityWork_[i] =
+                particles.velocity[i] +
+                dt * (parameters_.nu * laplacian(i, particles.velocity, neighbours_[i], parameters_) +
+                      parameters_.g);
+        }
     });
     parallelFor(n, [&](std::size_t i)
     {
         if (isFluid_[i])
         {
             particles.velocity[i] = velocityWork_[i];
-            particles.position[i] += dt * velocityWork_[i];
         }
     });
 }

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+//- Where step 1 takes the viscous term (scheme/viscousTerm.hpp), on one step of a fluid pair in
+//  the middle of the still tank's walls (StillTankCase.hpp, l0 = 0.01 m, dt = 1e-3 s, re_lap
+//  2.1 l0). The two particles close in on each other at 0.75 m/s along x, from 2.15 l0 apart
+//  (out of reach) to 2.0 l0 at r* (in reach). Alone, they are free surface (n* far below beta n0),
+//  so P = 0 and nothing but viscosity and gravity changes their velocity (XMPS off; no collision
+//  at 2 l0, no shifting on the surface):
+//  - atStart takes lap u^n at r^n, where the pair is out of reach: u^{n+1} = u^n + dt g;
+//  - atPredicted takes it at r*: u^{n+1} = u^n + dt (g + nu 2d/(lambda n0) (u_j - u_i) w(r*)).
+#include "StillTankCase.hpp"
+
+#include "io/ParticleFile.hpp"
+#include "kernel/ReferenceValues.hpp"
+#include "kernel/weight.hpp"
+
+#include <cmath>
+
+namespace
+{
+constexpr double l0 = 0.01;
+constexpr double dt = 1e-3;
+constexpr double nu = 1e-3; // large, so that the viscous change stands far above rounding
+constexpr double speed = 0.75;
+const mps::Vector g(0, 0, -9.8);
+
+struct PairRun
+{
+    mps::Vector velocity[2]; // after the step, by id of the pair
+    mps::Vector start[2];    // the pair's positions before it
+};
+
+PairRun runPair(const std::string& viscousTerm)
+{
+    mps::test::CaseFixture tank("damBreak");
+    mps::test::makeStillTank(tank, "1.0e-3");
+    tank.write("constant/transportProperties", "rho: 1000\nnu: " + std::to_string(nu) + "\n");
+    std::string schemes = tank.read("system/mpsSchemes");
+    schemes = std::regex_replace(schemes, std::regex("type: distribution"), "type: numberDensity");
+    tank.write("system/mpsSchemes", schemes + "viscousTerm: " + viscousTerm + "\n");
+    tank.set("system/mpsSchemes", "xmpsEpsilon", "0");
+
+    const mps::Particles generated = tank.generate();
+    mps::Particles pair;
+    for (std::size_t i = 0; i < generated.size(); ++i)
+    {
+        if (!generated.isFluid(i))
+        {
+            pair.add(generated.position[i], generated.type[i]);
+        }
+    }
+    const std::size_t first = pair.size();
+    PairRun run;
+    for (int k = 0; k < 2; ++k)
+    {
+        const double side = k == 0 ? -1 : 1;
+        run.start[k] = mps::Vector(0.05 + side * 1.075 * l0, 0.05, 0.05);
+        pair.add(run.start[k], mps::ParticleType::fluid);
+        pair.velocity.back() = mps::Vector(-side * speed, 0, 0);
+    }
+    mps::writeParticles(tank.root() / "0/particles.vtu", pair, 0.0);
+
+    const mps::Particles final = tank.run();
+    for (std::size_t i = 0; i < final.size(); ++i)
+    {
+        if (final.isFluid(i))
+        {
+            run.velocity[final.id[i] - static_cast<mps::Label>(first)] = final.velocity[i];
+        }
+    }
+    return run;
+}
+
+TEST(ViscousTerm, atStartTakesThePairsAtTheStartOfTheStep)
+{
+    const PairRun run = runPair("atStart");
+    for (int k = 0; k < 2; ++k)
+    {
+        const mps::Vector expected = mps::Vector((k == 0 ? 1 : -1) * speed, 0, 0) + dt * g;
+        EXPECT_NEAR((run.velocity[k] - expected).norm(), 0.0, 1e-15) << "particle " << k;
+    }
+}
+
+TEST(ViscousTerm, atPredictedTakesThePairsAtThePredictedPositions)
+{
+    const PairRun run = runPair("atPredicted");
+    const mps::Vector u[2] = {mps::Vector(speed, 0, 0), mps::Vector(-speed, 0, 0)};
+    const double reLap = 2.1 * l0;
+    const mps::ReferenceValues reference = mps::referenceValues(3, l0, reLap, reLap, reLap);
+    const double factor = 2.0 * 3 / (reference.lambda * reference.n0Laplacian);
+    const double rStar = ((run.start[1] + dt * (u[1] + dt * g)) -
+                          (run.start[0] + dt * (u[0] + dt * g))).norm();
+    ASSERT_NEAR(rStar, 2.0 * l0, 1e-12);
+    for (int k = 0; k < 2; ++k)
+    {
+        const mps::Vector viscous = nu * factor * (u[1 - k] - u[k]) * mps::weight(rStar, reLap);
+        const mps::Vector expected = u[k] + dt * (g + viscous);
+        // Rounding of velocities near 1 m/s: well below 1e-13. The viscous change itself must
+        // stand far above that, or the check would not tell the two choices apart.
+        constexpr double tolerance = 1e-13;
+        EXPECT_NEAR((run.velocity[k] - expected).norm(), 0.0, tolerance) << "particle " << k;
+        EXPECT_GT((dt * viscous).norm(), 1e6 * tolerance);
+    }
+}
+} // namespace
