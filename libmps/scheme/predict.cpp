@@ -54,10 +54,9 @@ void SemiImplicitStep::addViscousTerm(Particles& particles, Scalar dt)
     {
         if (isFluid_[i])
         {
-            velocityWork_[i] =
-                particles.velocity[i] +
-                dt * (parameters_.nu * laplacian(i, particles.velocity, neighbours_[i], parameters_) +
-                      parameters_.g);
+            const Vector viscousAcceleration =
+                parameters_.nu * laplacian(i, particles.velocity, neighbours_[i], parameters_);
+            velocityWork_[i] = particles.velocity[i] + dt * (viscousAcceleration + parameters_.g);
         }
     });
     parallelFor(n, [&](std::size_t i)
