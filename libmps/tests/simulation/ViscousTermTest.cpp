@@ -36,7 +36,8 @@ PairRun runPair(const std::string& viscousTerm)
     tank.write("constant/transportProperties", "rho: 1000\nnu: " + std::to_string(nu) + "\n");
     std::string schemes = tank.read("system/mpsSchemes");
     schemes = std::regex_replace(schemes, std::regex("type: distribution"), "type: numberDensity");
-    tank.write("system/mpsSchemes", schemes + "viscousTerm: " + viscousTerm + "\n");
+    tank.write("system/mpsSchemes", schemes);
+    tank.set("system/mpsSchemes", "viscousTerm", viscousTerm); // the tutorial has the key
     tank.set("system/mpsSchemes", "xmpsEpsilon", "0");
 
     const mps::Particles generated = tank.generate();
