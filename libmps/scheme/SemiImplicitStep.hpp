@@ -80,6 +80,8 @@ private:
     void findNeighbours(const Particles& particles, const std::vector<char>& rows);
     void predict(Particles& particles, Scalar dt);
     void addViscousTerm(Particles& particles, Scalar dt); // viscousTerm atPredicted
+    Vector temporaryVelocity(const Particles& particles, std::size_t i, Scalar dt,
+                             bool viscous) const;
     bool viscousAtStart() const
     {
         return parameters_.nu > 0 && schemes_.viscousTerm == ViscousTerm::atStart;

@@ -8,6 +8,18 @@
 
 namespace mps
 {
+//- u* of fluid particle i: u^n + dt (nu lap u^n + g), the Laplacian over its pairs in
+//  neighbours_ (wall and dummy particles at u = 0: no-slip), or u^n + dt g without it.
+Vector SemiImplicitStep::temporaryVelocity(const Particles& particles, std::size_t i, Scalar dt,
+                                           bool viscous) const
+{
+    const Vector viscousAcceleration =
+        viscous ? Vector(parameters_.nu *
+                         laplacian(i, particles.velocity, neighbours_[i], parameters_))
+                : Vector::Zero();
+    return particles.velocity[i] + dt * (viscousAcceleration + parameters_.g);
+}
+
 //- With the viscous term at the start (or none): u* = u^n + dt (nu lap u^n + g) on the pairs
 //  at r^n, r* = r^n + dt u*. With it at r*: only the move r* = r^n + dt (u^n + dt g); u stays
 //  u^n for addViscousTerm.
@@ -18,7 +30,6 @@ void SemiImplicitStep::predict(Particles& particles, Scalar dt)
     const bool setVelocity = !viscousAtPredicted();
     copyArray(particles.position, positionOld_);
     velocityWork_.resize(n);
-    // Walls and dummies have u = 0 in the Laplacian: the no-slip condition.
     parallelFor(n, [&](std::size_t i)
     {
         if (!isFluid_[i])
@@ -26,11 +37,7 @@ void SemiImplicitStep::predict(Particles& particles, Scalar dt)
             velocityWork_[i] = Vector::Zero();
             return;
         }
-        const Vector viscousAcceleration =
-            viscous ? Vector(parameters_.nu *
-                             laplacian(i, particles.velocity, neighbours_[i], parameters_))
-                    : Vector::Zero();
-        velocityWork_[i] = particles.velocity[i] + dt * (viscousAcceleration + parameters_.g);
+        velocityWork_[i] = temporaryVelocity(particles, i, dt, viscous);
     });
     parallelFor(n, [&](std::size_t i)
     {
@@ -54,9 +61,7 @@ void SemiImplicitStep::addViscousTerm(Particles& particles, Scalar dt)
     {
         if (isFluid_[i])
         {
-            const Vector viscousAcceleration =
-                parameters_.nu * laplacian(i, particles.velocity, neighbours_[i], parameters_);
-            velocityWork_[i] = particles.velocity[i] + dt * (viscousAcceleration + parameters_.g);
+            velocityWork_[i] = temporaryVelocity(particles, i, dt, true);
         }
     });
     parallelFor(n, [&](std::size_t i)
