@@ -57,6 +57,18 @@ SCHEMES: dict[str, tuple[str, dict]] = {
     "current-collision08": ("the tutorials' mpsSchemes with the collision reach 0.8 l0 instead "
                             "of 0.5 (the fine wet bed's close pairs, README)",
                             {"collision.distance": 0.8}),
+    "current-atStart": ("the tutorials' mpsSchemes with the viscous term at r^n, the paper's "
+                        "(viscousTerm atStart: the damBreak tutorial's until 7b3f86a, 2026-12-22)",
+                        {"viscousTerm": "atStart"}),
+    "current-sparse05": ("current-atStart with surfaceDetection.sparse 0.5 (a particle with "
+                         "n <= 0.5 n0 is surface whatever F: the fine wet bed's spray pair, "
+                         "README)", {"surfaceDetection.sparse": 0.5, "viscousTerm": "atStart"}),
+    "current-atPredicted": ("the tutorials' mpsSchemes with viscousTerm atPredicted (the viscous "
+                            "term on the pairs at r*: scheme/viscousTerm.hpp; the damBreak "
+                            "tutorial's since 7b3f86a)", {"viscousTerm": "atPredicted"}),
+    "current-sparse05-atPredicted": ("current-sparse05 with viscousTerm atPredicted",
+                                     {"surfaceDetection.sparse": 0.5,
+                                      "viscousTerm": "atPredicted"}),
     "current-stillTank": ("the tutorials' mpsSchemes with the stillTank tutorial's three keys: "
                           "gradient correctedFluid, correctedRepulsion none, wallPressure "
                           "hydrostatic (tutorials/stillTank)",
