@@ -6,7 +6,8 @@
 //  so P = 0 and nothing but viscosity and gravity changes their velocity (XMPS off; no collision
 //  at 2 l0, no shifting on the surface):
 //  - atStart takes lap u^n at r^n, where the pair is out of reach: u^{n+1} = u^n + dt g;
-//  - atPredicted takes it at r*: u^{n+1} = u^n + dt (g + nu 2d/(lambda n0) (u_j - u_i) w(r*)).
+//  - atPredicted takes it at r*: u^{n+1} = u^n + dt (g + nu 2d/(lambda n0) (u_j - u_i) w(r*));
+//  - with nu = 0 either leaves u^n + dt g (atPredicted too, with the pair in reach at r*).
 #include "StillTankCase.hpp"
 
 #include "io/ParticleFile.hpp"
@@ -19,7 +20,7 @@ namespace
 {
 constexpr double l0 = 0.01;
 constexpr double dt = 1e-3;
-constexpr double nu = 1e-3; // large, so that the viscous change stands far above rounding
+constexpr double viscous = 1e-3; // nu, large, so that its change stands far above rounding
 constexpr double speed = 0.75;
 const mps::Vector g(0, 0, -9.8);
 
@@ -29,7 +30,7 @@ struct PairRun
     mps::Vector start[2];    // the pair's positions before it
 };
 
-PairRun runPair(const std::string& viscousTerm)
+PairRun runPair(const std::string& viscousTerm, double nu = viscous)
 {
     mps::test::CaseFixture tank("damBreak");
     mps::test::makeStillTank(tank, "1.0e-3");
@@ -71,14 +72,25 @@ PairRun runPair(const std::string& viscousTerm)
     return run;
 }
 
-TEST(ViscousTerm, atStartTakesThePairsAtTheStartOfTheStep)
+//- The pair's velocities after the step are u^n + dt g: no viscous exchange.
+void expectGravityAlone(const PairRun& run)
 {
-    const PairRun run = runPair("atStart");
     for (int k = 0; k < 2; ++k)
     {
         const mps::Vector expected = mps::Vector((k == 0 ? 1 : -1) * speed, 0, 0) + dt * g;
         EXPECT_NEAR((run.velocity[k] - expected).norm(), 0.0, 1e-15) << "particle " << k;
     }
+}
+
+TEST(ViscousTerm, atStartTakesThePairsAtTheStartOfTheStep)
+{
+    expectGravityAlone(runPair("atStart"));
+}
+
+TEST(ViscousTerm, withoutViscosityNeitherChoiceExchangesMomentum)
+{
+    expectGravityAlone(runPair("atStart", 0.0));
+    expectGravityAlone(runPair("atPredicted", 0.0));
 }
 
 TEST(ViscousTerm, atPredictedTakesThePairsAtThePredictedPositions)
@@ -93,13 +105,14 @@ TEST(ViscousTerm, atPredictedTakesThePairsAtThePredictedPositions)
     ASSERT_NEAR(rStar, 2.0 * l0, 1e-12);
     for (int k = 0; k < 2; ++k)
     {
-        const mps::Vector viscous = nu * factor * (u[1 - k] - u[k]) * mps::weight(rStar, reLap);
-        const mps::Vector expected = u[k] + dt * (g + viscous);
+        const mps::Vector change =
+            viscous * factor * (u[1 - k] - u[k]) * mps::weight(rStar, reLap);
+        const mps::Vector expected = u[k] + dt * (g + change);
         // Rounding of velocities near 1 m/s: well below 1e-13. The viscous change itself must
         // stand far above that, or the check would not tell the two choices apart.
         constexpr double tolerance = 1e-13;
         EXPECT_NEAR((run.velocity[k] - expected).norm(), 0.0, tolerance) << "particle " << k;
-        EXPECT_GT((dt * viscous).norm(), 1e6 * tolerance);
+        EXPECT_GT((dt * change).norm(), 1e6 * tolerance);
     }
 }
 } // namespace
