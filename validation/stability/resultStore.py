@@ -32,8 +32,13 @@ def all_rows(rows: list[dict]) -> list[dict]:
 
 def save_row(store: Path, rows: list[dict], row: dict) -> list[dict]:
     """rows with row in place of any run of its name, written to store; a run of that name in
-    another results*.json is taken out of it (the run moves to store)."""
-    rows = [r for r in rows if r["name"] != row["name"]] + [row]
+    another results*.json is taken out of it (the run moves to store). The store is read again
+    first: another matrix on the same --store may have saved rows since this one loaded it,
+    and writing the rows loaded then would drop them."""
+    saved = json.loads(store.read_text()) if store.exists() else []
+    held = {r["name"] for r in rows}
+    rows = [r for r in rows + [r for r in saved if r["name"] not in held]
+            if r["name"] != row["name"]] + [row]
     atomicWrite.write_text(store, json.dumps(rows, indent=1))
     for path in sorted(RESULTS.glob("results*.json")):
         if path.resolve() == store.resolve():

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Checks of the stability study's bookkeeping (ctest stability_resultStore, label quick): a run
-lives in one results*.json (save_row moves it, all_rows refuses one found in two files), and
+lives in one results*.json (save_row moves it, all_rows refuses one found in two files), two
+matrices on one store keep each other's rows, and
 sloshing.png is drawn from the curves the rows store, or left as it is when a row has none."""
 from __future__ import annotations
 
@@ -39,6 +40,20 @@ def check_store(folder: Path) -> None:
         assert "results-x.json" in str(refusal) and "results-y.json" in str(refusal), refusal
     else:
         raise AssertionError("a run in two results files was not refused")
+    (folder / "results-y.json").unlink()
+
+
+def check_shared_store(folder: Path) -> None:
+    # Two matrices load one store, then save a row each: the second keeps the first's row.
+    store = folder / "results-shared.json"
+    store.write_text(json.dumps([{"name": "d", "v": 1}]))
+    first = json.loads(store.read_text())
+    second = json.loads(store.read_text())
+    resultStore.save_row(store, first, {"name": "e", "v": 1})
+    rows = resultStore.save_row(store, second, {"name": "f", "v": 1})
+    names = sorted(r["name"] for r in json.loads(store.read_text()))
+    assert names == ["d", "e", "f"], names
+    assert sorted(r["name"] for r in rows) == ["d", "e", "f"], rows
 
 
 def check_curve() -> None:
@@ -73,6 +88,7 @@ def main() -> int:
         folder = Path(scratch)
         use_results(folder)
         check_store(folder)
+        check_shared_store(folder)
         check_curve()
         check_plot(folder)
     print("resultStore: move, merge, refusal, curve and plot checks passed")
