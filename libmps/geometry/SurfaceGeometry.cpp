@@ -132,10 +132,7 @@ TriangleSurface readClosedSurface(const Dictionary& dict, const Lattice& lattice
 SurfaceWall::SurfaceWall(const Dictionary& dict, const Lattice& lattice)
     : WallGeometry(dict),
       tank_(dict.getWord("solid", {"outside", "inside"}) == "outside"),
-      clearance_(dict.getOrDefault<double>(
-          "clearance", 0.02,
-          Check<double>{[](const double& c) { return c >= 0 && c <= 0.5; },
-                        "a number in [0, 0.5]"})),
+      clearance_(dict.getOrDefault<double>("clearance", 0.02, closedInterval(0, 0.5))),
       open_(readOpenFaces(dict))
 {
     requireThreeDimensions(dict, lattice);

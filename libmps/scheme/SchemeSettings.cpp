@@ -53,9 +53,8 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     s.clipNegativePressure =
         dict.getWordOrDefault("negativePressure", "keep", {"keep", "clip"}) == "clip";
     // Read whatever the Laplacian, as mixedGamma is, so switching needs no other edit.
-    s.projectionStabilization = dict.getOrDefault<double>(
-        "projectionStabilization", 0.0,
-        Check<double>{[](const double& e) { return e >= 0 && e <= 10; }, "a number in [0, 10]"});
+    s.projectionStabilization =
+        dict.getOrDefault<double>("projectionStabilization", 0.0, closedInterval(0, 10));
     s.checkProjection(dict);
     s.viscousTerm =
         mps::viscousTerm(dict.getWordOrDefault("viscousTerm", "atStart", viscousTermNames()));
@@ -65,9 +64,7 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         s.collision.distance = collision->get<double>("distance", openInterval(0, 1));
         s.collision.wallDistance = collision->getOrDefault<double>(
             "wallDistance", s.collision.distance, openInterval(0, 1));
-        s.collision.restitution = collision->get<double>(
-            "restitution",
-            Check<double>{[](const double& e) { return e >= 0 && e <= 1; }, "a number in [0, 1]"});
+        s.collision.restitution = collision->get<double>("restitution", closedInterval(0, 1));
     }
     if (const auto shifting = dict.optionalSubDict("shifting"))
     {
