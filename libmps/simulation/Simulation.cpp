@@ -94,9 +94,9 @@ void Simulation::checkPhysics()
     const double n0 = step_->parameters().reference.n0;
     std::string faults;
     for (const auto& fault :
-         {physicsFault(particles_, faultLimits_.maxSpeed),
+         {physicsFault(particles_, n0, faultLimits_.maxSpeed),
           pressureSolveFault(particles_, lastReport_.solver, step_->pressureSystem(),
-                             step_->pressureSolution(), faultLimits_.maxPressureResidual),
+                             step_->pressureSolution(), n0, faultLimits_.maxPressureResidual),
           numberDensityFault(particles_, n0, faultLimits_.maxNumberDensityRatio)})
     {
         if (fault)

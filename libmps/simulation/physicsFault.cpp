@@ -41,13 +41,15 @@ bool crowded(const Particles& p, std::size_t i, double n0, double maxRatio, doub
     return p.isFluid(i) && !(ratio <= maxRatio);
 }
 
-std::string describeParticle(const Particles& p, std::size_t i)
+//- One line per particle. The number density as n*/n0, the ratio MPS reads as rho*/rho0 (n
+//  itself depends on the radius and the spacing and says nothing alone).
+std::string describeParticle(const Particles& p, std::size_t i, double n0)
 {
     return format("    id %lld (%s) at (%g %g %g) m, velocity (%g %g %g) m/s, pressure %g Pa, "
-                  "number density %g",
+                  "number density n*/n0 = %.3g",
                   static_cast<long long>(p.id[i]), name(p.type[i]), p.position[i][0], p.position[i][1],
                   p.position[i][2], p.velocity[i][0], p.velocity[i][1], p.velocity[i][2],
-                  p.pressure[i], p.numberDensity[i]);
+                  p.pressure[i], p.numberDensity[i] / n0);
 }
 
 //- (badness, particle index), worst first; non-finite badness sorts first.
@@ -62,12 +64,13 @@ void sortWorstFirst(Ranking& bad)
 
 //- The first worstShown particles of bad, one line each, with extra(i, badness) appended.
 template<class Extra>
-std::string listWorst(const Particles& particles, const Ranking& bad, const Extra& extra)
+std::string listWorst(const Particles& particles, double n0, const Ranking& bad,
+                      const Extra& extra)
 {
     std::string text;
     for (std::size_t k = 0; k < std::min(worstShown, bad.size()); ++k)
     {
-        text += describeParticle(particles, bad[k].second) + extra(bad[k].first) + "\n";
+        text += describeParticle(particles, bad[k].second, n0) + extra(bad[k].first) + "\n";
     }
     return text;
 }
@@ -89,7 +92,7 @@ FaultLimits readFaultLimits(const Dictionary& controlDict)
     return limits;
 }
 
-std::optional<std::string> physicsFault(const Particles& particles, double maxSpeed)
+std::optional<std::string> physicsFault(const Particles& particles, double n0, double maxSpeed)
 {
     double speed = 0;
     if (!anyParticle(particles, [&](std::size_t i)
@@ -109,7 +112,7 @@ std::optional<std::string> physicsFault(const Particles& particles, double maxSp
     return format("%zu fluid particles are not finite or faster than maxSpeed %g m/s; the "
                   "worst:\n",
                   bad.size(), maxSpeed) +
-           listWorst(particles, bad, [](double) { return std::string(); }) +
+           listWorst(particles, n0, bad, [](double) { return std::string(); }) +
            "Advice: a smaller deltaT or maxCo (controlDict), the collision model or the mixed "
            "source term (mpsSchemes), or a larger maxSpeed if such speeds are physical.";
 }
@@ -117,7 +120,8 @@ std::optional<std::string> physicsFault(const Particles& particles, double maxSp
 std::optional<std::string> pressureSolveFault(const Particles& particles,
                                               const SolverReport& report,
                                               const PressurePoissonSystem& system,
-                                              const Eigen::VectorXd& x, double maxResidual)
+                                              const Eigen::VectorXd& x, double n0,
+                                              double maxResidual)
 {
     if (report.converged && std::isfinite(report.residual))
     {
@@ -138,7 +142,7 @@ std::optional<std::string> pressureSolveFault(const Particles& particles,
                   "%d iterations, above maxPressureResidual %g (%zu unknowns); the particles "
                   "of the largest residuals |b - A P|_i:\n",
                   report.residual, report.iterations, maxResidual, system.unknownCount()) +
-           listWorst(particles, bad,
+           listWorst(particles, n0, bad,
                      [](double r) { return format(", residual %g Pa/m^2", r); }) +
            "Advice: a larger maxIter or another preconditioner or solver (mpsSolution); if the "
            "number densities are far from n0 the system is ill-conditioned: a smaller deltaT or "
@@ -166,7 +170,7 @@ std::optional<std::string> numberDensityFault(const Particles& particles, double
     return format("%zu fluid particles are crowded: number density n* above "
                   "maxNumberDensityRatio %g n0 (n0 = %g); the worst:\n",
                   bad.size(), maxRatio, n0) +
-           listWorst(particles, bad, [](double r) { return format(" (n*/n0 = %.3g)", r); }) +
+           listWorst(particles, n0, bad, [](double) { return std::string(); }) +
            "Advice: a smaller deltaT or maxCo (controlDict), the mixed sourceTerm or the "
            "collision model (mpsSchemes); a larger maxNumberDensityRatio if such compression "
            "is expected.";

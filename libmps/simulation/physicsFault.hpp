@@ -37,8 +37,9 @@ struct FaultLimits
 //- maxSpeed, maxPressureResidual and maxNumberDensityRatio of controlDict.
 FaultLimits readFaultLimits(const Dictionary& controlDict);
 
-//- Non-finite values or fluid faster than maxSpeed.
-std::optional<std::string> physicsFault(const Particles& particles, double maxSpeed);
+//- Non-finite values or fluid faster than maxSpeed. n0: the reference number density, for the
+//  worst particles' n*/n0 (as in the two checks below).
+std::optional<std::string> physicsFault(const Particles& particles, double n0, double maxSpeed);
 
 //- A solve whose relative residual is above maxResidual or not finite. x is the solution of
 //  system (the unknowns' pressures before any clipping); the worst particles are those of the
@@ -46,7 +47,8 @@ std::optional<std::string> physicsFault(const Particles& particles, double maxSp
 std::optional<std::string> pressureSolveFault(const Particles& particles,
                                               const SolverReport& report,
                                               const PressurePoissonSystem& system,
-                                              const Eigen::VectorXd& x, double maxResidual);
+                                              const Eigen::VectorXd& x, double n0,
+                                              double maxResidual);
 
 //- Fluid particles whose number density n (as computed in the step, n*) exceeds maxRatio n0.
 std::optional<std::string> numberDensityFault(const Particles& particles, double n0,

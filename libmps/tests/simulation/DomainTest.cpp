@@ -67,14 +67,18 @@ TEST(Domain, wallHeightAlongGravity)
 TEST(PhysicsFault, namesNonFiniteAndTooFastParticles)
 {
     mps::Particles p = tankWithWater();
-    EXPECT_FALSE(mps::physicsFault(p, 10.0));
+    const double n0 = 8.0;
+    EXPECT_FALSE(mps::physicsFault(p, n0, 10.0));
     p.velocity[2] = Vector(0, 0, 20.0);
     p.velocity[3] = Vector(NAN, 0, 0);
-    const auto fault = mps::physicsFault(p, 10.0);
+    p.numberDensity[2] = 12.0;
+    const auto fault = mps::physicsFault(p, n0, 10.0);
     ASSERT_TRUE(fault);
     EXPECT_NE(fault->find("2 fluid particles"), std::string::npos) << *fault;
     EXPECT_NE(fault->find("id 3 "), std::string::npos) << *fault; // the NaN one, listed first
     EXPECT_NE(fault->find("id 2 "), std::string::npos) << *fault;
+    // The number density as the ratio MPS reads as rho*/rho0, not n itself.
+    EXPECT_NE(fault->find("number density n*/n0 = 1.5\n"), std::string::npos) << *fault;
     EXPECT_NE(fault->find("Advice"), std::string::npos);
 }
 } // namespace
