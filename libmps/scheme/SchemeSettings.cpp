@@ -80,6 +80,15 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         s.shifting.nearSurface = mps::shiftNearSurface(
             shifting->getWordOrDefault("nearSurface", "full", shiftNearSurfaceNames()));
     }
+    if (const auto sps = dict.optionalSubDict("subParticleScale"))
+    {
+        s.subParticleScale.enabled = true;
+        // The literature's Cs lies in 0.1 to 0.2; (0, 0.5] leaves room, not ten times that.
+        s.subParticleScale.smagorinskyConstant = sps->getOrDefault<double>(
+            "smagorinskyConstant", s.subParticleScale.smagorinskyConstant,
+            Check<double>{[](const double& c) { return c > 0 && c <= 0.5; },
+                          "a number in (0, 0.5]"});
+    }
     return s;
 }
 
@@ -175,6 +184,10 @@ std::string SchemeSettings::summary() const
                                       shiftNearSurfaceNames()[static_cast<std::size_t>(
                                           shifting.nearSurface)].c_str())
                              : std::string("    shifting          off\n");
+    text += subParticleScale.enabled
+                ? format("    subParticleScale  Smagorinsky, Cs %.3g\n",
+                         subParticleScale.smagorinskyConstant)
+                : std::string("    subParticleScale  off\n");
     return text;
 }
 Scalar SchemeSettings::xmpsEpsilonFor(Scalar dt) const

@@ -27,6 +27,8 @@
 //      shifting:                # optional: particle shifting (particleShifting.hpp)
 //          coefficient: 2
 //          maxShift: 0.2
+//      subParticleScale:        # optional: eddy viscosity (subParticleScale.hpp)
+//          smagorinskyConstant: 0.12
 #include "boundary/collision.hpp"
 #include "boundary/dummyPressure.hpp"
 #include "boundary/surfaceDetection.hpp"
@@ -36,6 +38,7 @@
 #include "pressure/pressurePoissonSource.hpp"
 #include "pressure/wallPressure.hpp"
 #include "scheme/particleShifting.hpp"
+#include "scheme/subParticleScale.hpp"
 #include "scheme/viscousTerm.hpp"
 
 #include <string>
@@ -74,6 +77,7 @@ struct SchemeSettings
     ViscousTerm viscousTerm = ViscousTerm::atStart;
     CollisionSettings collision;
     ShiftingSettings shifting;
+    SubParticleScaleSettings subParticleScale;
 
     static SchemeSettings read(const Dictionary& dict);
     void checkProjection(const Dictionary& dict) const;

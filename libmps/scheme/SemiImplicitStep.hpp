@@ -82,14 +82,18 @@ private:
     void addViscousTerm(Particles& particles, Scalar dt); // viscousTerm atPredicted
     Vector temporaryVelocity(const Particles& particles, std::size_t i, Scalar dt,
                              bool viscous) const;
+    //- A viscous term at all: nu > 0, or the eddy viscosity of subParticleScale.hpp.
+    bool viscous() const { return parameters_.nu > 0 || schemes_.subParticleScale.enabled; }
     bool viscousAtStart() const
     {
-        return parameters_.nu > 0 && schemes_.viscousTerm == ViscousTerm::atStart;
+        return viscous() && schemes_.viscousTerm == ViscousTerm::atStart;
     }
     bool viscousAtPredicted() const
     {
-        return parameters_.nu > 0 && schemes_.viscousTerm == ViscousTerm::atPredicted;
+        return viscous() && schemes_.viscousTerm == ViscousTerm::atPredicted;
     }
+    //- subParticleScale: nu_t of every fluid particle over neighbours_, before the viscous term.
+    void updateEddyViscosity(const Particles& particles);
     std::size_t detectSurface(const Particles& particles);
     StepReport solvePressure(Particles& particles, Scalar dt, PhaseTimes& times);
     void correct(Particles& particles, Scalar dt);
@@ -132,6 +136,7 @@ private:
     std::vector<char> isUnknown_;
     std::vector<char> isShifted_;
     std::vector<Scalar> source_;
+    std::vector<Scalar> eddyViscosity_; // nu_t (subParticleScale)
     std::vector<Vector> positionOld_;
     std::vector<Vector> velocityWork_;
     std::vector<char> movedByCollision_; // which fluid particles a collision moved this step

@@ -5,19 +5,37 @@
 #include "core/Parallel.hpp"
 #include "operators/laplacian.hpp"
 #include "scheme/SemiImplicitStep.hpp"
+#include "scheme/subParticleScale.hpp"
 
 namespace mps
 {
 //- u* of fluid particle i: u^n + dt (nu lap u^n + g), the Laplacian over its pairs in
-//  neighbours_ (wall and dummy particles at u = 0: no-slip), or u^n + dt g without it.
+//  neighbours_ (wall and dummy particles at u = 0: no-slip), or u^n + dt g without it. With
+//  subParticleScale the viscous term is div((nu + nu_t) grad u) (subParticleScale.hpp).
 Vector SemiImplicitStep::temporaryVelocity(const Particles& particles, std::size_t i, Scalar dt,
                                            bool viscous) const
 {
-    const Vector viscousAcceleration =
-        viscous ? Vector(parameters_.nu *
-                         laplacian(i, particles.velocity, neighbours_[i], parameters_))
-                : Vector::Zero();
+    Vector viscousAcceleration = Vector::Zero();
+    if (viscous && schemes_.subParticleScale.enabled)
+    {
+        viscousAcceleration = turbulentViscousAcceleration(i, particles, neighbours_[i], isFluid_,
+                                                           eddyViscosity_, parameters_);
+    }
+    else if (viscous)
+    {
+        viscousAcceleration =
+            parameters_.nu * laplacian(i, particles.velocity, neighbours_[i], parameters_);
+    }
     return particles.velocity[i] + dt * (viscousAcceleration + parameters_.g);
+}
+
+void SemiImplicitStep::updateEddyViscosity(const Particles& particles)
+{
+    if (schemes_.subParticleScale.enabled)
+    {
+        eddyViscosity(schemes_.subParticleScale, particles, neighbours_, isFluid_, parameters_,
+                      eddyViscosity_);
+    }
 }
 
 //- With the viscous term at the start (or none): u* = u^n + dt (nu lap u^n + g) on the pairs
@@ -28,6 +46,10 @@ void SemiImplicitStep::predict(Particles& particles, Scalar dt)
     const std::size_t n = particles.size();
     const bool viscous = viscousAtStart();
     const bool setVelocity = !viscousAtPredicted();
+    if (viscous)
+    {
+        updateEddyViscosity(particles);
+    }
     copyArray(particles.position, positionOld_);
     velocityWork_.resize(n);
     parallelFor(n, [&](std::size_t i)
@@ -57,6 +79,7 @@ void SemiImplicitStep::predict(Particles& particles, Scalar dt)
 void SemiImplicitStep::addViscousTerm(Particles& particles, Scalar dt)
 {
     const std::size_t n = particles.size();
+    updateEddyViscosity(particles);
     parallelFor(n, [&](std::size_t i)
     {
         if (isFluid_[i])

@@ -101,6 +101,9 @@ SCHEMES: dict[str, tuple[str, dict]] = {
                                               "mixedGamma": 0, "negativePressure": "keep",
                                               "dummyPressure": "none", "gradient": "corrected",
                                               "correctedRepulsion": "none", "shifting": None}),
+    "current-sps": ("the tutorials' mpsSchemes with the sub-particle-scale eddy viscosity, "
+                    "Smagorinsky's Cs 0.12 (scheme/subParticleScale.hpp)",
+                    {"subParticleScale": "{smagorinskyConstant: 0.12}"}),
     "current-shiftA3": ("the tutorials' mpsSchemes with particle shifting's A = 3 (the energy it "
                         "puts in, README \"Defaults chosen\")", {"shifting.coefficient": 3}),
     "current-shiftA4": ("the tutorials' mpsSchemes with particle shifting's A = 4 (damBreak's "
