@@ -4,8 +4,6 @@
 #include "core/Parallel.hpp"
 #include "kernel/weight.hpp"
 
-#include <Eigen/Core>
-
 #include <cmath>
 
 namespace mps
@@ -13,8 +11,9 @@ namespace mps
 Scalar strainRateMagnitude(std::size_t i, const Particles& particles,
                            std::span<const Neighbour> neighbours, const MpsParameters& parameters)
 {
+    // The six components of D + D^T, summed pair by pair (not D's nine: S is all that is used).
     const Scalar re = parameters.reGradient;
-    Eigen::Matrix3d D = Eigen::Matrix3d::Zero();
+    Scalar xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
     for (const Neighbour& nb : neighbours)
     {
         if (nb.r >= re || nb.r < minimumDistanceRatio * re)
@@ -22,12 +21,20 @@ Scalar strainRateMagnitude(std::size_t i, const Particles& particles,
             continue;
         }
         const Vector dx = particles.position[nb.j] - particles.position[i];
-        const Vector du = particles.velocity[nb.j] - particles.velocity[i];
-        D += (weight(nb.r, re) / (nb.r * nb.r)) * du * dx.transpose();
+        const Vector du = (weight(nb.r, re) / (nb.r * nb.r)) *
+                          (particles.velocity[nb.j] - particles.velocity[i]);
+        xx += du.x() * dx.x();
+        yy += du.y() * dx.y();
+        zz += du.z() * dx.z();
+        xy += du.x() * dx.y() + du.y() * dx.x();
+        xz += du.x() * dx.z() + du.z() * dx.x();
+        yz += du.y() * dx.z() + du.z() * dx.y();
     }
-    D *= parameters.dimension / parameters.reference.n0Gradient;
-    const Eigen::Matrix3d S = 0.5 * (D + D.transpose());
-    return std::sqrt(2.0 * S.squaredNorm());
+    // S = (d/n0) (sums) / 2 off the diagonal; 2 S:S = 2 (diagonal^2) + 4 (off-diagonal^2).
+    const Scalar k = parameters.dimension / parameters.reference.n0Gradient;
+    const Scalar diagonal = xx * xx + yy * yy + zz * zz;
+    const Scalar offDiagonal = 0.25 * (xy * xy + xz * xz + yz * yz);
+    return k * std::sqrt(2.0 * diagonal + 4.0 * offDiagonal);
 }
 
 void eddyViscosity(const SubParticleScaleSettings& settings, const Particles& particles,
