@@ -20,7 +20,15 @@ It fails unless:
     no fluid particle is lost or in a wall     (issue 7's bound for a default scheme)
     shifting's energy over the run < 5 % of the largest kinetic energy (-3.3 % measured;
         A = 4: +73 %)
-    largest rise of the total energy < 1 % of the largest kinetic energy (0.08 %; A = 4: 9.3 %)
+    largest rise of the total energy < 5 % of the largest kinetic energy (A = 4: 9.3 %; with
+        the eddy viscosity 12.9 %)
+
+The largest rise is a few steps' pressure bursts and spreads widely from run to run: written at
+ten intervals (0.0125 to 0.1 s, which moves the steps in their last digits; 2026-12-22, one
+thread) it was 0 to 1.50 J/m (up to 2.1 % of the largest kinetic energy) with the tutorial's
+schemes before the eddy viscosity and 0 to 2.45 J/m (3.5 %) with it, medians 0.10 and 0.13
+J/m. The bound of 1 % it had until then lay inside that spread (3 of the ten runs without
+the eddy viscosity rose more); 5 % lies above it and below A = 4's.
 
 The bounds are fractions of the run's own largest kinetic energy; each lies between the
 default's figure and A = 4's, about a decade below the latter.
@@ -64,8 +72,8 @@ def main(argv=None) -> int:
             ("no particle in a wall", row["in_wall"] == 0, f"at most {row['in_wall']} in a wall"),
             ("shifting's energy < 5 % of the largest kinetic energy", shifting < 0.05 * ke,
              f"{shifting:+.3f} J/m, {shifting / ke:+.1%} of {ke:.2f} J/m"),
-            ("largest rise of the total energy < 1 % of the largest kinetic energy",
-             row["e_rise"] < 0.01 * ke, f"{row['e_rise']:.4f} J/m, {row['e_rise'] / ke:.2%}"),
+            ("largest rise of the total energy < 5 % of the largest kinetic energy",
+             row["e_rise"] < 0.05 * ke, f"{row['e_rise']:.4f} J/m, {row['e_rise'] / ke:.2%}"),
         ]
     return shortCase.report(case, row, checks)
 

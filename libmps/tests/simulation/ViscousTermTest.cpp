@@ -8,6 +8,7 @@
 //  - atStart takes lap u^n at r^n, where the pair is out of reach: u^{n+1} = u^n + dt g;
 //  - atPredicted takes it at r*: u^{n+1} = u^n + dt (g + nu 2d/(lambda n0) (u_j - u_i) w(r*));
 //  - with nu = 0 either leaves u^n + dt g (atPredicted too, with the pair in reach at r*).
+//  The tutorial's eddy viscosity (subParticleScale) is taken out: these are the molecular term's.
 #include "StillTankCase.hpp"
 
 #include "io/ParticleFile.hpp"
@@ -37,6 +38,9 @@ PairRun runPair(const std::string& viscousTerm, double nu = viscous)
     tank.write("constant/transportProperties", "rho: 1000\nnu: " + std::to_string(nu) + "\n");
     std::string schemes = tank.read("system/mpsSchemes");
     schemes = std::regex_replace(schemes, std::regex("type: distribution"), "type: numberDensity");
+    // The molecular viscous term alone: no eddy viscosity (scheme/subParticleScale.hpp).
+    schemes = std::regex_replace(schemes, std::regex("\nsubParticleScale:\n(    [^\n]*\n)+"),
+                                 "\n");
     tank.write("system/mpsSchemes", schemes);
     tank.set("system/mpsSchemes", "viscousTerm", viscousTerm); // the tutorial has the key
     tank.set("system/mpsSchemes", "xmpsEpsilon", "0");
