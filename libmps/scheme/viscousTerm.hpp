@@ -12,7 +12,8 @@
 //                 later (a difference of first order in dt, the order of the scheme), and r*
 //                 lacks the viscous part of the move, dt^2 nu lap u^n; r^{n+1} = r^n + dt u^{n+1}
 //                 has it, as with atStart.
-//  With nu = 0 neither searches nor evaluates a Laplacian (a term that is off costs nothing).
+//  With nu = 0 and no eddy viscosity (subParticleScale.hpp) neither searches nor evaluates a
+//  Laplacian (a term that is off costs nothing).
 #include <string>
 #include <vector>
 
