@@ -23,6 +23,12 @@ Check<double> halfOpenInterval(double low, double high)
     text << "a number in [" << low << ", " << high << ")";
     return {[=](const double& x) { return x >= low && x < high; }, text.str()};
 }
+Check<double> leftOpenInterval(double low, double high)
+{
+    std::ostringstream text;
+    text << "a number in (" << low << ", " << high << "]";
+    return {[=](const double& x) { return x > low && x <= high; }, text.str()};
+}
 Check<double> closedInterval(double low, double high)
 {
     std::ostringstream text;

@@ -39,6 +39,7 @@ Check<double> positive();
 Check<double> nonNegative();
 Check<double> openInterval(double low, double high);
 Check<double> halfOpenInterval(double low, double high); // [low, high)
+Check<double> leftOpenInterval(double low, double high); // (low, high]
 Check<double> closedInterval(double low, double high);   // [low, high]
 Check<double> atLeast(double low);
 Check<int> positiveInteger();

@@ -32,9 +32,8 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     // Read whatever the source term, so switching sourceTerm needs no other edit.
     // 0: the velocity divergence alone (the projection's energy bound needs it).
     s.mixedGamma = dict.getOrDefault<double>("mixedGamma", 0.01, halfOpenInterval(0, 1));
-    s.sourceRelaxation = dict.getOrDefault<double>(
-        "sourceRelaxation", 1.0,
-        Check<double>{[](const double& a) { return a > 0 && a <= 1; }, "a number in (0, 1]"});
+    s.sourceRelaxation =
+        dict.getOrDefault<double>("sourceRelaxation", 1.0, leftOpenInterval(0, 1));
     s.pressureLaplacian =
         dict.getWordOrDefault("pressureLaplacian", "standard", pressureLaplacianNames());
     s.wallPressure = mps::wallPressure(
@@ -70,11 +69,8 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
     {
         s.shifting.enabled = true;
         // Lind et al. (2012) find A = 1 to 6 stable; 0 < A <= 10 allows for coarser lattices.
-        s.shifting.coefficient =
-            shifting->getOrDefault<double>("coefficient", s.shifting.coefficient,
-                                           Check<double>{[](const double& a)
-                                                         { return a > 0 && a <= 10; },
-                                                         "a number in (0, 10]"});
+        s.shifting.coefficient = shifting->getOrDefault<double>(
+            "coefficient", s.shifting.coefficient, leftOpenInterval(0, 10));
         s.shifting.maxShift =
             shifting->getOrDefault<double>("maxShift", s.shifting.maxShift, openInterval(0, 1));
         s.shifting.nearSurface = mps::shiftNearSurface(
@@ -86,8 +82,7 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         // The literature's Cs lies in 0.1 to 0.2; (0, 0.5] leaves room, not ten times that.
         s.subParticleScale.smagorinskyConstant = sps->getOrDefault<double>(
             "smagorinskyConstant", s.subParticleScale.smagorinskyConstant,
-            Check<double>{[](const double& c) { return c > 0 && c <= 0.5; },
-                          "a number in (0, 0.5]"});
+            leftOpenInterval(0, 0.5));
     }
     return s;
 }
