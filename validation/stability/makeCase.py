@@ -103,7 +103,7 @@ SCHEMES: dict[str, tuple[str, dict]] = {
                                               "correctedRepulsion": "none", "shifting": None}),
     "current-sps": ("the tutorials' mpsSchemes with the sub-particle-scale eddy viscosity, "
                     "Smagorinsky's Cs 0.12 (scheme/subParticleScale.hpp)",
-                    {"subParticleScale": "{smagorinskyConstant: 0.12}"}),
+                    {"subParticleScale.smagorinskyConstant": 0.12}),
     "current-shiftA3": ("the tutorials' mpsSchemes with particle shifting's A = 3 (the energy it "
                         "puts in, README \"Defaults chosen\")", {"shifting.coefficient": 3}),
     "current-shiftA4": ("the tutorials' mpsSchemes with particle shifting's A = 4 (damBreak's "
@@ -301,8 +301,13 @@ def apply_schemes(path: Path, scheme: str) -> None:
             damBreakRun.set_key(path, key, value)
         except KeyError:  # not there: a block's key goes first under its block
             block, _, sub = key.partition(".")
-            text = (re.sub(rf"(?m)^({re.escape(block)}:.*\n)", rf"\g<1>    {sub}: {value}\n",
-                           text, count=1) if sub else text + f"{key}: {value}\n")
+            header = rf"(?m)^({re.escape(block)}:.*\n)"
+            if not sub:
+                text += f"{key}: {value}\n"
+            elif re.search(header, text):
+                text = re.sub(header, rf"\g<1>    {sub}: {value}\n", text, count=1)
+            else:  # nor its block: the block, with the key under it
+                text += f"{block}:\n    {sub}: {value}\n"
             path.write_text(text)
         text = path.read_text()
     path.write_text(text)
