@@ -76,7 +76,8 @@ void checkConsistent(const std::filesystem::path& file, const Particles& particl
     if (particles.velocity.size() != n || particles.pressure.size() != n ||
         particles.numberDensity.size() != n || particles.type.size() != n ||
         particles.id.size() != n ||
-        (!particles.unclippedPressure.empty() && particles.unclippedPressure.size() != n))
+        (!particles.unclippedPressure.empty() && particles.unclippedPressure.size() != n) ||
+        (!particles.eddyViscosity.empty() && particles.eddyViscosity.size() != n))
     {
         throw Error(file.string() + ": cannot write particles whose arrays differ in length");
     }
@@ -106,6 +107,10 @@ vtkSmartPointer<vtkUnstructuredGrid> toGrid(const Particles& particles, double t
     {
         pointData->AddArray(
             scalarArray<vtkDoubleArray>("unclippedPressure", particles.unclippedPressure));
+    }
+    if (!particles.eddyViscosity.empty())
+    {
+        pointData->AddArray(scalarArray<vtkDoubleArray>("eddyViscosity", particles.eddyViscosity));
     }
 
     // TimeValue is the field-data name ParaView reads as the time of a lone .vtu file.
@@ -191,6 +196,10 @@ ParticleState readParticles(const std::filesystem::path& file)
     if (in.hasPointArray("unclippedPressure"))
     {
         particles.unclippedPressure = in.scalars("unclippedPressure");
+    }
+    if (in.hasPointArray("eddyViscosity")) // recomputed before each use; read for the round trip
+    {
+        particles.eddyViscosity = in.scalars("eddyViscosity");
     }
 
     const auto time = in.fieldValue("TimeValue");

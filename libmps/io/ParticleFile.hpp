@@ -3,8 +3,9 @@
 //- Description
 //  particles.vtu: a VTK XML unstructured grid (binary, Float64 points, one VTK_VERTEX cell per
 //  particle) with point arrays `velocity` (3 components), `pressure`, `numberDensity`, `type`
-//  (0 fluid, 1 wall, 2 dummy) and `id`, `unclippedPressure` where the pressure is clipped, and
-//  field data `TimeValue` (the time) and `dimension`.
+//  (0 fluid, 1 wall, 2 dummy) and `id`, `unclippedPressure` where the pressure is clipped,
+//  `eddyViscosity` (m^2/s) where the sub-particle-scale model is on, and field
+//  data `TimeValue` (the time) and `dimension`.
 #include "particles/Particles.hpp"
 
 #include <filesystem>

@@ -3,8 +3,27 @@
 
 #include "core/Parallel.hpp"
 
+#include <initializer_list>
+
 namespace mps
 {
+namespace
+{
+//- f(array) for each array that is empty unless a scheme fills it and that one has filled (it
+//  holds one value per particle then).
+template<class F>
+void forEachOptionalArray(Particles& particles, F f)
+{
+    for (std::vector<Scalar>* values : {&particles.unclippedPressure, &particles.eddyViscosity})
+    {
+        if (!values->empty())
+        {
+            f(*values);
+        }
+    }
+}
+} // namespace
+
 void Particles::reserve(std::size_t n)
 {
     position.reserve(n);
@@ -13,10 +32,8 @@ void Particles::reserve(std::size_t n)
     numberDensity.reserve(n);
     type.reserve(n);
     id.reserve(n);
-    if (!unclippedPressure.empty())
-    {
-        unclippedPressure.reserve(n);
-    }
+    forEachOptionalArray(*this, [n](std::vector<Scalar>& values)
+                         { values.reserve(n); });
 }
 
 void Particles::resize(std::size_t n)
@@ -27,10 +44,8 @@ void Particles::resize(std::size_t n)
     numberDensity.resize(n, 0.0);
     type.resize(n, ParticleType::fluid);
     id.resize(n, 0);
-    if (!unclippedPressure.empty())
-    {
-        unclippedPressure.resize(n, 0.0);
-    }
+    forEachOptionalArray(*this, [n](std::vector<Scalar>& values)
+                         { values.resize(n, 0.0); });
 }
 
 void Particles::add(const Vector& x, ParticleType t)
@@ -43,10 +58,8 @@ void Particles::add(const Vector& x, ParticleType t)
     numberDensity.push_back(0.0);
     type.push_back(t);
     id.push_back(next);
-    if (!unclippedPressure.empty())
-    {
-        unclippedPressure.push_back(0.0);
-    }
+    forEachOptionalArray(*this, [](std::vector<Scalar>& values)
+                         { values.push_back(0.0); });
 }
 
 namespace
@@ -74,10 +87,8 @@ void permuteAll(Particles& particles, std::span<const Index> order)
     permuteArray(particles.numberDensity, order);
     permuteArray(particles.type, order);
     permuteArray(particles.id, order);
-    if (!particles.unclippedPressure.empty())
-    {
-        permuteArray(particles.unclippedPressure, order);
-    }
+    forEachOptionalArray(particles, [order](std::vector<Scalar>& values)
+                         { permuteArray(values, order); });
 }
 } // namespace
 
@@ -110,6 +121,7 @@ void copyParticles(const Particles& from, Particles& to)
     copyArray(from.type, to.type);
     copyArray(from.id, to.id);
     copyArray(from.unclippedPressure, to.unclippedPressure);
+    copyArray(from.eddyViscosity, to.eddyViscosity);
 }
 
 Scalar maxFluidSpeed(const Particles& particles)

@@ -2,9 +2,10 @@
 #pragma once
 //- Description
 //  The particle set as a structure of arrays: position, velocity, pressure, numberDensity, type
-//  and id, and unclippedPressure where the pressure is clipped. Each array name is also the
-//  particles.vtu array name. The solver keeps particles ordered by neighbour-search cell for
-//  locality; `id` is the stable identity across reorderings.
+//  and id, unclippedPressure where the pressure is clipped and eddyViscosity where the
+//  sub-particle-scale model is on. Each array name is also the particles.vtu array name. The
+//  solver keeps particles ordered by neighbour-search cell for locality; `id` is the stable
+//  identity across reorderings.
 #include "core/Types.hpp"
 #include "particles/ParticleType.hpp"
 
@@ -31,6 +32,11 @@ struct Particles
     //  13 % from 0.4 to 0.5 s, 4 % over the run to 1.0 s).
     //  Empty, or one value per particle; empty when nothing is clipped.
     std::vector<Scalar> unclippedPressure;
+    //- nu_t (m^2/s) of subParticleScale at the last step's viscous term, 0 off the fluid:
+    //  recomputed before each use, kept so that particles.vtu shows where the model acts.
+    //  Empty, or one value per particle; empty without the model (a step clears one read from
+    //  a file of a run with it).
+    std::vector<Scalar> eddyViscosity;
 
     std::size_t size() const { return position.size(); }
     bool empty() const { return position.empty(); }

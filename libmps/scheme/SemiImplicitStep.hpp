@@ -93,7 +93,7 @@ private:
         return viscous() && schemes_.viscousTerm == ViscousTerm::atPredicted;
     }
     //- subParticleScale: nu_t of every fluid particle over neighbours_, before the viscous term.
-    void updateEddyViscosity(const Particles& particles);
+    void updateEddyViscosity(Particles& particles);
     std::size_t detectSurface(const Particles& particles);
     StepReport solvePressure(Particles& particles, Scalar dt, PhaseTimes& times);
     void correct(Particles& particles, Scalar dt);
@@ -136,7 +136,6 @@ private:
     std::vector<char> isUnknown_;
     std::vector<char> isShifted_;
     std::vector<Scalar> source_;
-    std::vector<Scalar> eddyViscosity_; // nu_t (subParticleScale)
     std::vector<Vector> positionOld_;
     std::vector<Vector> velocityWork_;
     std::vector<char> movedByCollision_; // which fluid particles a collision moved this step

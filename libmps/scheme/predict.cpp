@@ -19,7 +19,7 @@ Vector SemiImplicitStep::temporaryVelocity(const Particles& particles, std::size
     if (viscous && schemes_.subParticleScale.enabled)
     {
         viscousAcceleration = turbulentViscousAcceleration(i, particles, neighbours_[i], isFluid_,
-                                                           eddyViscosity_, parameters_);
+                                                           particles.eddyViscosity, parameters_);
     }
     else if (viscous)
     {
@@ -29,12 +29,14 @@ Vector SemiImplicitStep::temporaryVelocity(const Particles& particles, std::size
     return particles.velocity[i] + dt * (viscousAcceleration + parameters_.g);
 }
 
-void SemiImplicitStep::updateEddyViscosity(const Particles& particles)
+//- particles.eddyViscosity: kept with the particles (not in a work array) so that it is
+//  reordered with them and written to particles.vtu.
+void SemiImplicitStep::updateEddyViscosity(Particles& particles)
 {
     if (schemes_.subParticleScale.enabled)
     {
         eddyViscosity(schemes_.subParticleScale, particles, neighbours_, isFluid_, parameters_,
-                      eddyViscosity_);
+                      particles.eddyViscosity);
     }
 }
 
@@ -46,6 +48,10 @@ void SemiImplicitStep::predict(Particles& particles, Scalar dt)
     const std::size_t n = particles.size();
     const bool viscous = viscousAtStart();
     const bool setVelocity = !viscousAtPredicted();
+    if (!schemes_.subParticleScale.enabled)
+    {
+        particles.eddyViscosity.clear(); // a restart's, from a run with the model
+    }
     if (viscous)
     {
         updateEddyViscosity(particles);

@@ -60,6 +60,11 @@ void expectBitwiseEqual(const Particles& expected, const Particles& actual)
         expectBitwiseEqual(expected.unclippedPressure[i], actual.unclippedPressure[i],
                            "unclippedPressure");
     }
+    ASSERT_EQ(actual.eddyViscosity.size(), expected.eddyViscosity.size());
+    for (std::size_t i = 0; i < expected.eddyViscosity.size(); ++i)
+    {
+        expectBitwiseEqual(expected.eddyViscosity[i], actual.eddyViscosity[i], "eddyViscosity");
+    }
 }
 } // namespace
 
@@ -104,6 +109,25 @@ TEST(ParticleFile, unclippedPressureRoundTripsWhereThereIsOne)
 
     clipped.unclippedPressure.pop_back();
     EXPECT_THROW(writeParticles(folder / "short.vtu", clipped, 0), Error);
+}
+
+TEST(ParticleFile, eddyViscosityRoundTripsWhereThereIsOne)
+{
+    // A run with the sub-particle-scale model writes its nu_t (for ParaView); one without it
+    // writes no such array.
+    const TempFolder folder;
+    Particles turbulent = mixedSet(3);
+    turbulent.eddyViscosity = {1.0 / 3.0 * 1e-6, 0.0, 0.0, 0.0};
+    writeParticles(folder / "sps.vtu", turbulent, 0.1);
+    expectBitwiseEqual(turbulent, readParticles(folder / "sps.vtu").particles);
+    EXPECT_NE(readText(folder / "sps.vtu").find("Name=\"eddyViscosity\""), std::string::npos);
+
+    writeParticles(folder / "plain.vtu", mixedSet(3), 0.1);
+    EXPECT_TRUE(readParticles(folder / "plain.vtu").particles.eddyViscosity.empty());
+    EXPECT_EQ(readText(folder / "plain.vtu").find("eddyViscosity"), std::string::npos);
+
+    turbulent.eddyViscosity.push_back(0.0);
+    EXPECT_THROW(writeParticles(folder / "long.vtu", turbulent, 0), Error);
 }
 
 TEST(ParticleFile, emptySetRoundTrips)

@@ -38,20 +38,25 @@ TEST(Domain, openAgainstGravityAndRemovesFluidOutside)
     EXPECT_EQ(p.countByType()[0], 2u);
 }
 
-TEST(Domain, removalKeepsTheUnclippedPressureWithItsParticle)
+TEST(Domain, removalKeepsTheOptionalArraysWithTheirParticle)
 {
-    // A clipped run's solution before the clip goes with its particle, as every array does.
+    // A clipped run's solution before the clip and the eddy viscosity go with their particle,
+    // as every array does.
     mps::Particles p = tankWithWater();
     p.unclippedPressure.resize(p.size());
+    p.eddyViscosity.resize(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         p.unclippedPressure[i] = -100.0 * static_cast<double>(p.id[i]);
+        p.eddyViscosity[i] = 1e-6 * static_cast<double>(p.id[i]);
     }
     EXPECT_EQ(mps::removeParticlesOutside(p, mps::domainOf(p, Vector(0, 0, -9.8))), 2u);
     ASSERT_EQ(p.unclippedPressure.size(), p.size());
+    ASSERT_EQ(p.eddyViscosity.size(), p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         EXPECT_EQ(p.unclippedPressure[i], -100.0 * static_cast<double>(p.id[i]));
+        EXPECT_EQ(p.eddyViscosity[i], 1e-6 * static_cast<double>(p.id[i]));
     }
 }
 

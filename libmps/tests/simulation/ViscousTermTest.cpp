@@ -8,13 +8,16 @@
 //  - atStart takes lap u^n at r^n, where the pair is out of reach: u^{n+1} = u^n + dt g;
 //  - atPredicted takes it at r*: u^{n+1} = u^n + dt (g + nu 2d/(lambda n0) (u_j - u_i) w(r*));
 //  - with nu = 0 either leaves u^n + dt g (atPredicted too, with the pair in reach at r*).
-//  The tutorial's eddy viscosity (subParticleScale) is taken out: these are the molecular term's.
+//  The tutorial's eddy viscosity (subParticleScale) is taken out: these are the molecular term's,
+//  but for the last test, which keeps it: the pair's nu_t is Smagorinsky's of its strain rate at
+//  r*, written to particles.vtu, and the pair exchanges momentum with nu + nu_t.
 #include "StillTankCase.hpp"
 
 #include "io/ParticleFile.hpp"
 #include "kernel/ReferenceValues.hpp"
 #include "kernel/weight.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -29,9 +32,12 @@ struct PairRun
 {
     mps::Vector velocity[2]; // after the step, by id of the pair
     mps::Vector start[2];    // the pair's positions before it
+    double eddyViscosity[2] = {-1, -1}; // nu_t in particles.vtu, by id of the pair
+    double wallEddyViscosity = -1;      // the largest over wall and dummy particles
 };
 
-PairRun runPair(const std::string& viscousTerm, double nu = viscous)
+PairRun runPair(const std::string& viscousTerm, double nu = viscous,
+                bool subParticleScale = false)
 {
     mps::test::CaseFixture tank("damBreak");
     mps::test::makeStillTank(tank, "1.0e-3");
@@ -40,7 +46,9 @@ PairRun runPair(const std::string& viscousTerm, double nu = viscous)
     schemes = std::regex_replace(schemes, std::regex("type: distribution"), "type: numberDensity");
     // The molecular viscous term alone: no eddy viscosity (scheme/subParticleScale.hpp).
     schemes = std::regex_replace(schemes, std::regex("\nsubParticleScale:\n(    [^\n]*\n)+"),
-                                 "\n");
+                                 subParticleScale ? "\nsubParticleScale: {smagorinskyConstant: "
+                                                    "0.12}\n"
+                                                  : "\n");
     tank.write("system/mpsSchemes", schemes);
     tank.set("system/mpsSchemes", "viscousTerm", viscousTerm); // the tutorial has the key
     tank.set("system/mpsSchemes", "xmpsEpsilon", "0");
@@ -66,11 +74,20 @@ PairRun runPair(const std::string& viscousTerm, double nu = viscous)
     mps::writeParticles(tank.root() / "0/particles.vtu", pair, 0.0);
 
     const mps::Particles final = tank.run();
+    const bool hasEddyViscosity = final.eddyViscosity.size() == final.size();
+    EXPECT_EQ(hasEddyViscosity, subParticleScale) << "particles.vtu's eddyViscosity array";
     for (std::size_t i = 0; i < final.size(); ++i)
     {
+        const double nuT = hasEddyViscosity ? final.eddyViscosity[i] : -1;
         if (final.isFluid(i))
         {
-            run.velocity[final.id[i] - static_cast<mps::Label>(first)] = final.velocity[i];
+            const auto k = final.id[i] - static_cast<mps::Label>(first);
+            run.velocity[k] = final.velocity[i];
+            run.eddyViscosity[k] = nuT;
+        }
+        else
+        {
+            run.wallEddyViscosity = std::max(run.wallEddyViscosity, nuT);
         }
     }
     return run;
@@ -118,5 +135,34 @@ TEST(ViscousTerm, atPredictedTakesThePairsAtThePredictedPositions)
         EXPECT_NEAR((run.velocity[k] - expected).norm(), 0.0, tolerance) << "particle " << k;
         EXPECT_GT((dt * change).norm(), 1e6 * tolerance);
     }
+}
+
+TEST(ViscousTerm, theEddyViscosityOfThePairIsWrittenAndTaken)
+{
+    // At r* the pair, 2 l0 apart along x, closes at du = 1.5 m/s: each one's velocity gradient
+    // has the one component D_xx = (d/n0_grad) du w(r*) / r*, so |S| = sqrt(2) |D_xx| and
+    // nu_t = (Cs l0)^2 |S| for both (the walls are out of reach, their nu_t 0). The exchange
+    // then goes with nu_ij = nu + nu_t.
+    const PairRun run = runPair("atPredicted", viscous, true);
+    const mps::Vector u[2] = {mps::Vector(speed, 0, 0), mps::Vector(-speed, 0, 0)};
+    const double re = 2.1 * l0; // the tutorial's radii: 2.1 l0 for all three
+    const mps::ReferenceValues reference = mps::referenceValues(3, l0, re, re, re);
+    const double rStar = ((run.start[1] + dt * (u[1] + dt * g)) -
+                          (run.start[0] + dt * (u[0] + dt * g))).norm();
+    const double strainRate = std::sqrt(2.0) * 3 / reference.n0Gradient * 2 * speed *
+                              mps::weight(rStar, re) / rStar;
+    const double nuT = std::pow(0.12 * l0, 2) * strainRate;
+    const double factor = 2.0 * 3 / (reference.lambda * reference.n0Laplacian);
+    EXPECT_EQ(run.wallEddyViscosity, 0.0);
+    for (int k = 0; k < 2; ++k)
+    {
+        EXPECT_NEAR(run.eddyViscosity[k], nuT, 1e-12 * nuT) << "particle " << k;
+        const mps::Vector change =
+            (viscous + nuT) * factor * (u[1 - k] - u[k]) * mps::weight(rStar, re);
+        EXPECT_NEAR((run.velocity[k] - (u[k] + dt * (g + change))).norm(), 0.0, 1e-13)
+            << "particle " << k;
+    }
+    // nu_t must move the velocity well past the check's tolerance, or it would not show.
+    EXPECT_GT(dt * nuT * factor * 2 * speed * mps::weight(rStar, re), 1e4 * 1e-13);
 }
 } // namespace
