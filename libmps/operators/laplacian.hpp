@@ -24,4 +24,18 @@ auto laplacian(std::size_t i, const std::vector<Field>& phi, std::span<const Nei
     }
     return Field(parameters.laplacianFactor() * sum);
 }
+
+//- The same with a coefficient per pair, 2d / (lambda n0_lap) sum_j c_ij (phi_j - phi_i) w:
+//  div(c grad phi) for a c that varies in space (coefficient(j) gives c_ij of i's pair with j).
+template<class Field, class Coefficient>
+auto laplacian(std::size_t i, const std::vector<Field>& phi, std::span<const Neighbour> nbs,
+               const MpsParameters& parameters, Coefficient coefficient)
+{
+    Field sum = phi[i] - phi[i];
+    for (const Neighbour& nb : nbs)
+    {
+        sum += (coefficient(nb.j) * weight(nb.r, parameters.reLaplacian)) * (phi[nb.j] - phi[i]);
+    }
+    return Field(parameters.laplacianFactor() * sum);
+}
 } // namespace mps

@@ -3,6 +3,7 @@
 
 #include "core/Parallel.hpp"
 #include "kernel/weight.hpp"
+#include "operators/laplacian.hpp"
 
 #include <cmath>
 
@@ -42,13 +43,12 @@ void eddyViscosity(const SubParticleScaleSettings& settings, const Particles& pa
                    const MpsParameters& parameters, std::vector<Scalar>& nuT)
 {
     const Scalar filter = settings.smagorinskyConstant * parameters.l0; // Cs times the spacing
-    nuT.assign(particles.size(), 0.0);
+    nuT.resize(particles.size());
     parallelFor(particles.size(), [&](std::size_t i)
     {
-        if (isFluid[i])
-        {
-            nuT[i] = filter * filter * strainRateMagnitude(i, particles, neighbours[i], parameters);
-        }
+        nuT[i] = isFluid[i] ? filter * filter *
+                                  strainRateMagnitude(i, particles, neighbours[i], parameters)
+                            : 0.0;
     });
 }
 
@@ -58,13 +58,10 @@ Vector turbulentViscousAcceleration(std::size_t i, const Particles& particles,
                                     const std::vector<Scalar>& nuT,
                                     const MpsParameters& parameters)
 {
-    Vector sum = Vector::Zero();
-    for (const Neighbour& nb : neighbours)
+    return laplacian(i, particles.velocity, neighbours, parameters, [&](std::size_t j)
     {
-        const Scalar nuJ = isFluid[nb.j] ? nuT[nb.j] : nuT[i];
-        sum += (parameters.nu + 0.5 * (nuT[i] + nuJ)) * weight(nb.r, parameters.reLaplacian) *
-               (particles.velocity[nb.j] - particles.velocity[i]);
-    }
-    return parameters.laplacianFactor() * sum;
+        const Scalar nuJ = isFluid[j] ? nuT[j] : nuT[i];
+        return parameters.nu + 0.5 * (nuT[i] + nuJ);
+    });
 }
 } // namespace mps
