@@ -187,14 +187,15 @@ private:
 };
 
 //- `preconditioner: auto`: the diagonal one below autoMultigridUnknowns unknowns (default
-//  100,000), the multigrid set up every multigridSetupInterval steps (10 unless given) from
-//  there, chosen at the first solve and kept for the run. benchmarks/README.md (Scaling and
-//  The kept estimate, damBreak, 2 threads): Jacobi is as fast or faster to L/30 (56,000
-//  unknowns; at L/20, 17,000, the multigrid is 5-8 % faster only through the impact, where
-//  Jacobi needs 83 iterations a step), and the multigrid is 1.6 times faster at L/45 (190,000)
-//  and 2.2 at L/60 (440,000), where Jacobi's iterations (150 to 200 a step) have grown like
-//  1/l0. The threshold takes the multigrid where it clearly wins. Where the two cross depends
-//  on the caches (both solvers slow down as their matrices leave them), so the size is a key.
+//  40,000), the multigrid set up every multigridSetupInterval steps (10 unless given) from
+//  there, chosen at the first solve and kept for the run. benchmarks/README.md (Scaling, "The
+//  threshold at 40,000", damBreak, 2 threads): at L/20 (17,000 unknowns) the two are level
+//  from rest and the multigrid 3-8 % faster through the impact, where Jacobi needs 72-83
+//  iterations a step; at L/30 (56,000) the multigrid is a quarter faster on the AMD EPYC (the
+//  Xeon found them level), 1.6 times at L/45 (190,000) and 2.2 at L/60 (440,000), where
+//  Jacobi's iterations (150 to 200 a step) have grown like 1/l0. The threshold takes the
+//  multigrid where it clearly wins. Where the two cross depends on the caches (both solvers
+//  slow down as their matrices leave them), so the size is a key.
 class AutoConjugateGradientSolver : public PressureSolver
 {
 public:
@@ -327,7 +328,7 @@ std::unique_ptr<PressureSolver> makeConjugateGradientSolver(const Dictionary& di
     const int setupInterval = dict.getOrDefault<int>(
         "multigridSetupInterval", preconditioner == "auto" ? 10 : 1, positiveInteger());
     const int autoMultigridUnknowns =
-        dict.getOrDefault<int>("autoMultigridUnknowns", 100000, positiveInteger());
+        dict.getOrDefault<int>("autoMultigridUnknowns", 40000, positiveInteger());
     if (preconditioner == "auto")
     {
         return std::make_unique<AutoConjugateGradientSolver>(tolerance, maxIter, setupInterval,

@@ -9,7 +9,7 @@
 //             `multigridSetupInterval` steps (default 1), its coarse levels kept in between
 //             (SmoothedAggregation::remap, the unknowns followed by particle id);
 //             incompleteCholesky: Eigen's, its factor rebuilt every step;
-//             auto: diagonal below `autoMultigridUnknowns` unknowns (default 100,000) at the
+//             auto: diagonal below `autoMultigridUnknowns` unknowns (default 40,000) at the
 //             first solve, else multigrid set up every 10 steps (or multigridSetupInterval)
 //    cholmod  sparse Cholesky (SuiteSparse CHOLMOD), a direct solve: exact to round-off,
 //             for checking the iterative solver or for small cases
