@@ -188,8 +188,8 @@ private:
 
 //- `preconditioner: auto`: the diagonal one below autoMultigridUnknowns unknowns (default
 //  40,000), the multigrid set up every multigridSetupInterval steps (10 unless given) from
-//  there, chosen at the first solve and kept for the run. benchmarks/README.md (Scaling, "The
-//  threshold at 40,000", damBreak, 2 threads): at L/20 (17,000 unknowns) the two are level
+//  there, chosen at the first solve and kept for the run. benchmarks/README.md (Scaling, "Scaling
+//  to a million fluid particles", damBreak, 2 threads): at L/20 (17,000 unknowns) the two are level
 //  from rest and the multigrid 3-8 % faster through the impact, where Jacobi needs 72-83
 //  iterations a step; at L/30 (56,000) the multigrid is a quarter faster on the AMD EPYC (the
 //  Xeon found them level), 1.6 times at L/45 (190,000) and 2.2 at L/60 (440,000), where
