@@ -21,6 +21,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
 #include <numeric>
 #include <string>
 
@@ -76,8 +77,11 @@ void checkConsistent(const std::filesystem::path& file, const Particles& particl
     if (particles.velocity.size() != n || particles.pressure.size() != n ||
         particles.numberDensity.size() != n || particles.type.size() != n ||
         particles.id.size() != n ||
-        (!particles.unclippedPressure.empty() && particles.unclippedPressure.size() != n) ||
-        (!particles.eddyViscosity.empty() && particles.eddyViscosity.size() != n))
+        std::any_of(optionalArrays.begin(), optionalArrays.end(), [&](const OptionalArray& array)
+                    {
+                        const std::vector<Scalar>& values = particles.*array.values;
+                        return !values.empty() && values.size() != n;
+                    }))
     {
         throw Error(file.string() + ": cannot write particles whose arrays differ in length");
     }
@@ -103,14 +107,12 @@ vtkSmartPointer<vtkUnstructuredGrid> toGrid(const Particles& particles, double t
     pointData->AddArray(scalarArray<vtkDoubleArray>("numberDensity", particles.numberDensity));
     pointData->AddArray(scalarArray<vtkIntArray>("type", particles.type));
     pointData->AddArray(scalarArray<vtkTypeInt64Array>("id", particles.id));
-    if (!particles.unclippedPressure.empty())
+    for (const OptionalArray& array : optionalArrays)
     {
-        pointData->AddArray(
-            scalarArray<vtkDoubleArray>("unclippedPressure", particles.unclippedPressure));
-    }
-    if (!particles.eddyViscosity.empty())
-    {
-        pointData->AddArray(scalarArray<vtkDoubleArray>("eddyViscosity", particles.eddyViscosity));
+        if (!(particles.*array.values).empty())
+        {
+            pointData->AddArray(scalarArray<vtkDoubleArray>(array.name, particles.*array.values));
+        }
     }
 
     // TimeValue is the field-data name ParaView reads as the time of a lone .vtu file.
@@ -191,15 +193,15 @@ ParticleState readParticles(const std::filesystem::path& file)
     particles.numberDensity = in.scalars("numberDensity");
     particles.type = in.types("type");
     particles.id = in.labels("id");
-    // Written only where the pressure is clipped: a restart then starts its first solve from
-    // the same guess as the uninterrupted run.
-    if (in.hasPointArray("unclippedPressure"))
+    // Written only where a scheme fills them: unclippedPressure so that a restart starts its
+    // first solve from the same guess as the uninterrupted run; eddyViscosity, recomputed
+    // before each use, for the round trip.
+    for (const OptionalArray& array : optionalArrays)
     {
-        particles.unclippedPressure = in.scalars("unclippedPressure");
-    }
-    if (in.hasPointArray("eddyViscosity")) // recomputed before each use; read for the round trip
-    {
-        particles.eddyViscosity = in.scalars("eddyViscosity");
+        if (in.hasPointArray(array.name))
+        {
+            particles.*array.values = in.scalars(array.name);
+        }
     }
 
     const auto time = in.fieldValue("TimeValue");

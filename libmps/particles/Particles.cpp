@@ -3,8 +3,6 @@
 
 #include "core/Parallel.hpp"
 
-#include <initializer_list>
-
 namespace mps
 {
 namespace
@@ -14,11 +12,12 @@ namespace
 template<class F>
 void forEachOptionalArray(Particles& particles, F f)
 {
-    for (std::vector<Scalar>* values : {&particles.unclippedPressure, &particles.eddyViscosity})
+    for (const OptionalArray& array : optionalArrays)
     {
-        if (!values->empty())
+        std::vector<Scalar>& values = particles.*array.values;
+        if (!values.empty())
         {
-            f(*values);
+            f(values);
         }
     }
 }
@@ -120,8 +119,10 @@ void copyParticles(const Particles& from, Particles& to)
     copyArray(from.numberDensity, to.numberDensity);
     copyArray(from.type, to.type);
     copyArray(from.id, to.id);
-    copyArray(from.unclippedPressure, to.unclippedPressure);
-    copyArray(from.eddyViscosity, to.eddyViscosity);
+    for (const OptionalArray& array : optionalArrays)
+    {
+        copyArray(from.*array.values, to.*array.values);
+    }
 }
 
 Scalar maxFluidSpeed(const Particles& particles)

@@ -58,6 +58,19 @@ struct Particles
     bool isFluid(std::size_t i) const { return type[i] == ParticleType::fluid; }
 };
 
+//- The arrays that stay empty unless a scheme fills them, each by its one name (the member's,
+//  the particles.vtu array's): reordering, resizing, copying, writing and reading go through
+//  this list, so a new optional array is named here once.
+struct OptionalArray
+{
+    const char* name;
+    std::vector<Scalar> Particles::*values;
+};
+inline constexpr std::array<OptionalArray, 2> optionalArrays{{
+    {"unclippedPressure", &Particles::unclippedPressure},
+    {"eddyViscosity", &Particles::eddyViscosity},
+}};
+
 //- to = from, every array copied in parallel (the solver keeps the state before each step, 5 MB
 //  at L/20, for the fault report; copied serially it was about 0.5 % of a step).
 void copyParticles(const Particles& from, Particles& to);
