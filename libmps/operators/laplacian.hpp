@@ -13,29 +13,26 @@
 
 namespace mps
 {
-template<class Field>
-auto laplacian(std::size_t i, const std::vector<Field>& phi, std::span<const Neighbour> nbs,
-               const MpsParameters& parameters)
-{
-    Field sum = phi[i] - phi[i]; // zero of the field's type (scalar or vector)
-    for (const Neighbour& nb : nbs)
-    {
-        sum += (phi[nb.j] - phi[i]) * weight(nb.r, parameters.reLaplacian);
-    }
-    return Field(parameters.laplacianFactor() * sum);
-}
-
-//- The same with a coefficient per pair, 2d / (lambda n0_lap) sum_j c_ij (phi_j - phi_i) w:
+//- With a coefficient per pair, 2d / (lambda n0_lap) sum_j c_ij (phi_j - phi_i) w:
 //  div(c grad phi) for a c that varies in space (coefficient(j) gives c_ij of i's pair with j).
 template<class Field, class Coefficient>
 auto laplacian(std::size_t i, const std::vector<Field>& phi, std::span<const Neighbour> nbs,
                const MpsParameters& parameters, Coefficient coefficient)
 {
-    Field sum = phi[i] - phi[i];
+    Field sum = phi[i] - phi[i]; // zero of the field's type (scalar or vector)
     for (const Neighbour& nb : nbs)
     {
         sum += (coefficient(nb.j) * weight(nb.r, parameters.reLaplacian)) * (phi[nb.j] - phi[i]);
     }
     return Field(parameters.laplacianFactor() * sum);
+}
+
+//- The Laplacian of the header: c = 1 (1 * w is w exactly, so the sums are those of a loop
+//  without the coefficient, bit for bit).
+template<class Field>
+auto laplacian(std::size_t i, const std::vector<Field>& phi, std::span<const Neighbour> nbs,
+               const MpsParameters& parameters)
+{
+    return laplacian(i, phi, nbs, parameters, [](std::size_t) { return Scalar(1); });
 }
 } // namespace mps
