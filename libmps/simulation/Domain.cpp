@@ -24,9 +24,14 @@ std::string Domain::describe() const
     return text;
 }
 
-Domain domainOf(const Particles& particles, const Vector& g)
+Domain domainOf(const Particles& particles, const Vector& g, double l0)
 {
     Domain domain;
+    domain.reach = 2 * l0;
+    if (g.norm() > 0)
+    {
+        domain.up = -g / g.norm();
+    }
     const ParticleBox box = wallBoundingBox(particles);
     if (box.empty())
     {
@@ -45,7 +50,29 @@ Domain domainOf(const Particles& particles, const Vector& g)
     return domain;
 }
 
-std::size_t removeParticlesOutside(Particles& particles, const Domain& domain)
+namespace
+{
+//- No wall or dummy particle within reach above x: x has left over the walls' top. Looks at
+//  every particle, but only for the few that leave in a step.
+bool overTop(const Particles& particles, const Domain& domain, const Vector& x)
+{
+    if (domain.up.isZero())
+    {
+        return false;
+    }
+    for (std::size_t j = 0; j < particles.size(); ++j)
+    {
+        const Vector d = particles.position[j] - x;
+        if (!particles.isFluid(j) && d.norm() < domain.reach && d.dot(domain.up) > 0)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+} // namespace
+
+RemovedFluid removeParticlesOutside(Particles& particles, const Domain& domain)
 {
     // Almost every step removes nothing: a parallel test first, so that the 0.6 MB list of kept
     // particles is built (and its pages faulted in, then unmapped) only when one has left.
@@ -53,8 +80,9 @@ std::size_t removeParticlesOutside(Particles& particles, const Domain& domain)
     { return particles.isFluid(i) && !domain.contains(particles.position[i]); };
     if (parallelMax(particles.size(), [&](std::size_t i) { return outside(i) ? 1.0 : 0.0; }) == 0)
     {
-        return 0;
+        return {};
     }
+    RemovedFluid result;
     std::vector<std::size_t> keep;
     keep.reserve(particles.size());
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -62,13 +90,15 @@ std::size_t removeParticlesOutside(Particles& particles, const Domain& domain)
         if (!outside(i))
         {
             keep.push_back(i);
+            continue;
         }
+        ++result.removed;
+        result.overTop += overTop(particles, domain, particles.position[i]);
     }
-    const std::size_t removed = particles.size() - keep.size();
-    if (removed > 0)
+    if (result.removed > 0)
     {
         particles.permute(keep); // a selection: keep is increasing, so order is preserved
     }
-    return removed;
+    return result;
 }
 } // namespace mps

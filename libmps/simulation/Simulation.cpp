@@ -44,7 +44,7 @@ Simulation::Simulation(const CaseFolder& caseFolder, std::optional<long> maxStep
         step_->enableEnergyBudget();
     }
     const Vector& g = step_->parameters().g;
-    domain_ = domainOf(particles_, g);
+    domain_ = domainOf(particles_, g, step_->parameters().l0);
     const double freeFall = std::sqrt(2 * g.norm() * domain_.wallHeight);
     if (faultLimits_.maxSpeed == 0)
     {
@@ -71,9 +71,10 @@ void Simulation::advance()
     lastDeltaT_ = time_->nextDeltaT(lastReport_.maxFluidSpeed, step_->parameters().l0);
     lastReport_ = step_->advance(particles_, lastDeltaT_, phaseTimes_);
     checkPhysics();
-    if (const std::size_t removed = removeParticlesOutside(particles_, domain_))
+    if (const RemovedFluid removed = removeParticlesOutside(particles_, domain_); removed.removed)
     {
-        removedParticles_ += removed;
+        removedParticles_ += removed.removed;
+        removedOverTop_ += removed.overTop;
         // The next dt must not depend on particles that are gone (nor differ on a restart).
         lastReport_.maxFluidSpeed = maxFluidSpeed(particles_);
     }

@@ -56,6 +56,7 @@ private:
     Domain domain_;
     FaultLimits faultLimits_;
     std::size_t removedParticles_ = 0;
+    std::size_t removedOverTop_ = 0; // of them, over the walls' open top (Domain.hpp)
     Particles lastGood_; // the state before the present step, written if the step goes wrong
     double lastGoodTime_ = 0;
     PhaseTimes phaseTimes_;

@@ -82,7 +82,7 @@ std::string Simulation::progressLine(bool force)
                clockText(elapsed).c_str(), clockText(eta).c_str());
     if (removedParticles_ > 0)
     {
-        line += format("  removed = %zu", removedParticles_);
+        line += format("  removed = %zu (%zu over the top)", removedParticles_, removedOverTop_);
     }
     return line + "\n";
 }
@@ -100,8 +100,10 @@ std::string Simulation::summary() const
     text += format("Throughput  %.3g particle-steps/s (%zu particles)\n",
                    wall > 0 ? double(particles_.size()) * stepsRun_ / wall : 0.0,
                    particles_.size());
-    text += format("Removed     %zu fluid particles that left the domain (%zu fluid remain)\n",
-                   removedParticles_, particles_.countByType()[0]);
+    text += format("Removed     %zu fluid particles that left the domain: %zu over the walls' top, "
+                   "%zu through a wall or the floor (%zu fluid remain)\n",
+                   removedParticles_, removedOverTop_, removedParticles_ - removedOverTop_,
+                   particles_.countByType()[0]);
     text += format("PPE         %.1f iterations per step, %ld solves not converged",
                    stepsRun_ > 0 ? iterationsTotal_ / stepsRun_ : 0.0, unconvergedSolves_);
     text += unconvergedSolves_ > 0 ? format(" (worst residual %.3g)\n", worstResidual_)
