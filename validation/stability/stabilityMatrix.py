@@ -36,7 +36,8 @@ then measured from its log, its probe CSVs and its particles.vtu files:
                part, a centred moving average over tau = 0.05 s (time-weighted: the running
                integral of p differenced over the window); the first and last tau/2 are left out
     E rise     largest rise of the fluid's total energy, max over t of E(t) - min_{s<=t} E(s),
-               in J (J/m in 2D) and as a percentage of the largest kinetic energy of the run
+               in J (J/m in 2D) and as a percentage of the largest kinetic energy of the run;
+               results.json's e_rise_window: the times of the low it rose from and of its peak
     E by shifting, E pressure rises
                from mpsFoam's energy budget (energyBudget: on, since 2026-12-22; "-" for the
                rows measured before): the energy particle shifting changed over the run, and
@@ -119,6 +120,15 @@ def largest_rise(e: np.ndarray) -> float:
     return float(np.max(e - np.minimum.accumulate(e))) if len(e) else math.nan
 
 
+def largest_rise_window(t: np.ndarray, e: np.ndarray) -> list[float]:
+    """[from, to] of the largest rise: the time of the low it rose from and of its peak, which
+    tell a start-up transient from a rise late in the run"""
+    if not len(e):
+        return [math.nan, math.nan]
+    peak = int(np.argmax(e - np.minimum.accumulate(e)))
+    return [float(t[int(np.argmin(e[:peak + 1]))]), float(t[peak])]
+
+
 def measure(case: Path, status: int, wall: float) -> dict:
     text = (case / "case.txt").read_text()
     info = dict(line.split(" ", 1) for line in text.splitlines())
@@ -144,6 +154,7 @@ def measure(case: Path, status: int, wall: float) -> dict:
         "p_noise": pressure_noise(bottom[:, 0], bottom[:, 1]),
         "p_mean": float(bottom[:, 1].mean()),
         "e_rise": largest_rise(energy[:, 3]), "ke_max": float(energy[:, 1].max()),
+        "e_rise_window": largest_rise_window(energy[:, 0], energy[:, 3]),
         "wall_time": wall,
         "steps": len(t) - 1,
     }
@@ -212,6 +223,14 @@ def num(value, digits=3, scale=1.0) -> str:
     return f"{value * scale:.{digits}g}"
 
 
+def rise_window(row: dict) -> str:
+    """' (t1-t2 s)' of the largest energy rise, for the rows measured since it is stored"""
+    window = row.get("e_rise_window")
+    if not window or row["e_rise"] <= 0 or not all(map(math.isfinite, window)):
+        return ""
+    return f" ({window[0]:.3g}-{window[1]:.3g} s)"
+
+
 def markdown(rows: list[dict]) -> str:
     lines = ["| case | l0 (m) | schemes | ran to end | lost | lost over top | in wall | max dn | mean rms dn | "
              "p noise (Pa) | mean p (Pa) | E rise (J) | E rise / KE max | E by shifting (J) | "
@@ -228,7 +247,7 @@ def markdown(rows: list[dict]) -> str:
             f"| {r['case']} | {r['spacing']:.4g} | {r['schemes']} | {ran} | {r['lost']} | "
             f"{r.get('lost_over_top', '-')} | "
             f"{r['in_wall']} | {num(r['dn_max'])} | {num(r['dn_rms'])} | {num(r['p_noise'])} | "
-            f"{num(r['p_mean'])} | {num(r['e_rise'])} | "
+            f"{num(r['p_mean'])} | {num(r['e_rise'])}{rise_window(r)} | "
             f"{num(r['e_rise'] / r['ke_max'] if r['ke_max'] > 0 else math.nan, 2, 100)} % | "
             f"{num(r.get('e_shifting'))} | {num(r.get('e_pressure_rise'))} | "
             f"{drift_text} | {period_text} | {r['steps']} | {r['wall_time']:.0f} | {r['name']} |")

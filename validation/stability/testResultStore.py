@@ -3,8 +3,8 @@
 """Checks of the stability study's bookkeeping (ctest stability_resultStore, label quick): a run
 lives in one results*.json (save_row moves it, all_rows refuses one found in two files), two
 matrices on one store keep each other's rows, a spacing given by value names the run as --fine
-does, and sloshing.png is drawn from the curves the rows store, or left as it is when a row has
-none."""
+does, the largest energy rise is dated from its low to its peak, and sloshing.png is drawn from
+the curves the rows store, or left as it is when a row has none."""
 from __future__ import annotations
 
 import json
@@ -69,6 +69,18 @@ def check_curve() -> None:
     assert np.allclose(differences, expected, rtol=1e-4, atol=1e-12), differences[:3]
 
 
+def check_rise_window() -> None:
+    # falls to 1.0 by t = 2, rises to 1.5 by t = 4 (the largest rise), falls, rises by 0.2
+    t = np.arange(8.0)
+    e = np.array([2.0, 1.5, 1.0, 1.2, 1.5, 0.9, 1.1, 0.8])
+    assert stabilityMatrix.largest_rise(e) == 0.5
+    assert stabilityMatrix.largest_rise_window(t, e) == [2.0, 4.0]
+    row = {"e_rise": 0.5, "e_rise_window": [2.0, 4.0]}
+    assert stabilityMatrix.rise_window(row) == " (2-4 s)"
+    assert stabilityMatrix.rise_window({"e_rise": 0.0, "e_rise_window": [0.0, 0.0]}) == ""
+    assert stabilityMatrix.rise_window({"e_rise": 0.5}) == ""  # a row measured before
+
+
 def check_run_name(folder: Path) -> None:
     # The finer spacing given by value is the --fine run: one row name and, for a generated
     # case, the --fine step (a second row beside the first was stored this way on 2026-12-22).
@@ -108,9 +120,10 @@ def main() -> int:
         check_store(folder)
         check_shared_store(folder)
         check_curve()
+        check_rise_window()
         check_run_name(folder)
         check_plot(folder)
-    print("resultStore: move, merge, refusal, curve and plot checks passed")
+    print("resultStore: move, merge, refusal, curve, energy-rise window and plot checks passed")
     return 0
 
 
