@@ -23,7 +23,10 @@ then measured from its log, its probe CSVs and its particles.vtu files:
                all along its written path, or left through the floor without crossing a side
                wall's plane. Only as good as the write interval: measured only for runs written
                at most every 0.01 s (--write-interval), "-" otherwise; results.json keeps each
-               lost particle's last state and entry height (lost_detail)
+               lost particle's last state and entry height (lost_detail). Since 2026-12-22
+               mpsFoam counts them itself as they leave (no wall or dummy particle within 2 l0
+               above them), and its count is the column's wherever the log has it; the paths'
+               count is printed beside it where the two differ
     inWall     most fluid particles inside a wall at any sample (probe wallPenetration: nearer
                a dummy than a wall particle, with a wall or dummy particle above; since
                2026-12-15 fluid resting on an open wall's end face, with none above, is counted
@@ -129,6 +132,18 @@ def largest_rise_window(t: np.ndarray, e: np.ndarray) -> list[float]:
     return [float(t[int(np.argmin(e[:peak + 1]))]), float(t[peak])]
 
 
+def solver_over_top(log: str) -> int | None:
+    """mpsFoam's own count of the removed fluid that left over the walls' top (its summary's
+    Removed line, or the last progress line of a run that stopped), None from binaries before
+    2026-12-22 or a stopped run that had removed nothing"""
+    summary = re.search(r"^Removed\s+\d+ fluid particles that left the domain: (\d+) over",
+                        log, re.MULTILINE)
+    if summary:
+        return int(summary.group(1))
+    progress = re.findall(r"removed = \d+ \((\d+) over the top\)", log)
+    return int(progress[-1]) if progress else None
+
+
 def measure(case: Path, status: int, wall: float) -> dict:
     text = (case / "case.txt").read_text()
     info = dict(line.split(" ", 1) for line in text.splitlines())
@@ -159,10 +174,17 @@ def measure(case: Path, status: int, wall: float) -> dict:
         "steps": len(t) - 1,
     }
     row.update(energy_budget(log))
+    over_top = solver_over_top(log)
+    if over_top is not None:
+        row["lost_over_top"] = over_top
     folders = time_folders(case)
     if len(folders) > 2 and float(folders[1].name) - float(folders[0].name) <= 0.0100001:
         split = lost_split(case, folders)
-        row["lost_over_top"] = sum(1 for p in split if p["over_top"])
+        by_paths = sum(1 for p in split if p["over_top"])
+        if over_top is not None and by_paths != over_top:
+            print(f"  {case.name}: {over_top} over the top by mpsFoam, {by_paths} by the "
+                  "written paths (lost_detail)")
+        row.setdefault("lost_over_top", by_paths)
         row["lost_found"] = len(split)
         row["lost_detail"] = split
         row["write_interval"] = float(folders[1].name) - float(folders[0].name)

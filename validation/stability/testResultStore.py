@@ -3,8 +3,9 @@
 """Checks of the stability study's bookkeeping (ctest stability_resultStore, label quick): a run
 lives in one results*.json (save_row moves it, all_rows refuses one found in two files), two
 matrices on one store keep each other's rows, a spacing given by value names the run as --fine
-does, the largest energy rise is dated from its low to its peak, and sloshing.png is drawn from
-the curves the rows store, or left as it is when a row has none."""
+does, the largest energy rise is dated from its low to its peak, mpsFoam's count of the fluid
+that left over the top is read from its log, and sloshing.png is drawn from the curves the rows
+store, or left as it is when a row has none."""
 from __future__ import annotations
 
 import json
@@ -81,6 +82,18 @@ def check_rise_window() -> None:
     assert stabilityMatrix.rise_window({"e_rise": 0.5}) == ""  # a row measured before
 
 
+def check_solver_over_top() -> None:
+    # the summary's line, a stopped run's last progress line, and a log from before the split
+    summary = ("Step 10  Time = 1  removed = 3 (2 over the top)\nRemoved     3 fluid particles that "
+               "left the domain: 2 over the walls' top, 1 through a wall or the floor (9 fluid "
+               "remain)\n")
+    assert stabilityMatrix.solver_over_top(summary) == 2
+    stopped = "Step 5  removed = 1 (0 over the top)\nStep 6  removed = 4 (3 over the top)\nError: ..."
+    assert stabilityMatrix.solver_over_top(stopped) == 3
+    assert stabilityMatrix.solver_over_top("Removed     3 fluid particles that left the domain "
+                                           "(9 fluid remain)\n") is None
+
+
 def check_run_name(folder: Path) -> None:
     # The finer spacing given by value is the --fine run: one row name and, for a generated
     # case, the --fine step (a second row beside the first was stored this way on 2026-12-22).
@@ -121,9 +134,10 @@ def main() -> int:
         check_shared_store(folder)
         check_curve()
         check_rise_window()
+        check_solver_over_top()
         check_run_name(folder)
         check_plot(folder)
-    print("resultStore: move, merge, refusal, curve, energy-rise window and plot checks passed")
+    print("resultStore: move, merge, refusal, curve, energy-rise window, over-the-top count and plot checks passed")
     return 0
 
 
