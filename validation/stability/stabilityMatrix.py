@@ -246,11 +246,12 @@ def num(value, digits=3, scale=1.0) -> str:
 
 
 def rise_window(row: dict) -> str:
-    """' (t1-t2 s)' of the largest energy rise, for the rows measured since it is stored"""
+    """' (from t1 s over dt s)' of the largest energy rise, for the rows measured since it is
+    stored: a one-step rise and a slow one read apart"""
     window = row.get("e_rise_window")
     if not window or row["e_rise"] <= 0 or not all(map(math.isfinite, window)):
         return ""
-    return f" ({window[0]:.3g}-{window[1]:.3g} s)"
+    return f" (from {window[0]:.4g} s over {window[1] - window[0]:.2g} s)"
 
 
 def markdown(rows: list[dict]) -> str:

@@ -77,7 +77,7 @@ def check_rise_window() -> None:
     assert stabilityMatrix.largest_rise(e) == 0.5
     assert stabilityMatrix.largest_rise_window(t, e) == [2.0, 4.0]
     row = {"e_rise": 0.5, "e_rise_window": [2.0, 4.0]}
-    assert stabilityMatrix.rise_window(row) == " (2-4 s)"
+    assert stabilityMatrix.rise_window(row) == " (from 2 s over 2 s)"
     assert stabilityMatrix.rise_window({"e_rise": 0.0, "e_rise_window": [0.0, 0.0]}) == ""
     assert stabilityMatrix.rise_window({"e_rise": 0.5}) == ""  # a row measured before
 
