@@ -218,7 +218,7 @@ def make(case_name: str, case: Path, fine: bool = False, scheme: str = "tutorial
     damBreakRun.set_key(system / "controlDict", "endTime", end)
     damBreakRun.set_key(system / "controlDict", "writeInterval", min(write_interval or write, end))
     # Which stage raised the energy (libmps/scheme/energyBudget.hpp): a few passes over the
-    # particles a step, read back by stabilityMatrix.measure.
+    # particles a step, read back by measureRun.measure.
     damBreakRun.set_key(system / "controlDict", "energyBudget", "on")
     (system / "sampleDict").write_text(sample_dict(spec))
     apply_schemes(system / "mpsSchemes", scheme)

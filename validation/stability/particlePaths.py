@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""What a run's particles.vtu files say about its particles, for stabilityMatrix.py: the still
+"""What a run's particles.vtu files say about its particles, for measureRun.py: the still
 tank's drift, and where each lost particle left (over the top of a wall or through one; the
-definitions are in stabilityMatrix.py's docstring, "drift" and "lost over top")."""
+definitions are in measureRun.py's docstring, "drift" and "lost over top")."""
 from __future__ import annotations
 
 import re
@@ -48,8 +48,8 @@ HISTORY = 20  # writes of a lost particle's path that lost_split() looks back ov
 def lost_split(case: Path, folders: list[Path]) -> list[dict]:
     """Each fluid particle that disappears between two consecutive particles.vtu writes: its
     id, its last written state, where its path entered a wall's footprint and at what height
-    against the walls' top, and whether that was over the top (stabilityMatrix.py's
-    docstring, "lost over top")."""
+    against the walls' top, and whether that was over the top (measureRun.py's docstring,
+    "lost over top")."""
     first = vtu.read(folders[0] / "particles.vtu")
     dimension = int(first["dimension"][0]) if "dimension" in first else 3
     g = gravity(case)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """What the shortened hard cases of ctest share (shortSloshing.py, shortWetBed.py): run a case
-folder on one thread, measure it as stabilityMatrix does, print each check and fail on any.
+folder on one thread, measure it as stabilityMatrix does (measureRun.py), print each check and
+fail on any.
 
     row = shortCase.run(case)    # with e_shifting, e_pressure_rise if energyBudget is on
     return shortCase.report(case, row, [(what, ok, value), ...])
@@ -16,6 +17,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
+import measureRun  # noqa: E402
 import stabilityMatrix  # noqa: E402
 
 
@@ -28,7 +30,7 @@ def run(case: Path) -> dict:
         with (case / f"log.{app}").open("w") as log:
             status = subprocess.run([stabilityMatrix.binary(app), "-case", str(case)], stdout=log,
                                     stderr=subprocess.STDOUT, env=env).returncode
-    return stabilityMatrix.measure(case, status, time.monotonic() - start)
+    return measureRun.measure(case, status, time.monotonic() - start)
 
 
 def report(case: Path, row: dict, checks: list[tuple[str, bool, str]]) -> int:

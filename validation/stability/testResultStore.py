@@ -18,6 +18,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import resultStore  # noqa: E402
 import makeCase  # noqa: E402
+import measureRun  # noqa: E402
 import stabilityMatrix  # noqa: E402
 
 
@@ -64,7 +65,7 @@ def check_curve() -> None:
     # 5 significant digits kept.
     t = np.arange(0, 5.0 + 1e-9, 2e-4)
     heights = np.c_[t, 0.2 + 0.001 * t, 0.2 - 0.001 * t]
-    times, differences = stabilityMatrix.sloshing_curve(heights)
+    times, differences = measureRun.sloshing_curve(heights)
     assert len(times) == 501 and times[0] == 0 and abs(times[-1] - 5) < 1e-9, (len(times), times[-1])
     expected = 0.002 * np.array(times)
     assert np.allclose(differences, expected, rtol=1e-4, atol=1e-12), differences[:3]
@@ -74,8 +75,8 @@ def check_rise_window() -> None:
     # falls to 1.0 by t = 2, rises to 1.5 by t = 4 (the largest rise), falls, rises by 0.2
     t = np.arange(8.0)
     e = np.array([2.0, 1.5, 1.0, 1.2, 1.5, 0.9, 1.1, 0.8])
-    assert stabilityMatrix.largest_rise(e) == 0.5
-    assert stabilityMatrix.largest_rise_window(t, e) == [2.0, 4.0]
+    assert measureRun.largest_rise(e) == 0.5
+    assert measureRun.largest_rise_window(t, e) == [2.0, 4.0]
     row = {"e_rise": 0.5, "e_rise_window": [2.0, 4.0]}
     assert stabilityMatrix.rise_window(row) == " (from 2 s over 2 s)"
     assert stabilityMatrix.rise_window({"e_rise": 0.0, "e_rise_window": [0.0, 0.0]}) == ""
@@ -87,10 +88,10 @@ def check_solver_over_top() -> None:
     summary = ("Step 10  Time = 1  removed = 3 (2 over the top)\nRemoved     3 fluid particles that "
                "left the domain: 2 over the walls' top, 1 through a wall or the floor (9 fluid "
                "remain)\n")
-    assert stabilityMatrix.solver_over_top(summary) == 2
+    assert measureRun.solver_over_top(summary) == 2
     stopped = "Step 5  removed = 1 (0 over the top)\nStep 6  removed = 4 (3 over the top)\nError: ..."
-    assert stabilityMatrix.solver_over_top(stopped) == 3
-    assert stabilityMatrix.solver_over_top("Removed     3 fluid particles that left the domain "
+    assert measureRun.solver_over_top(stopped) == 3
+    assert measureRun.solver_over_top("Removed     3 fluid particles that left the domain "
                                            "(9 fluid remain)\n") is None
 
 
