@@ -18,6 +18,7 @@
 //      sets:
 //          wallPenetration:
 //              type: wallPenetration
+#include "boundary/openTop.hpp"
 #include "neighbour/CellList.hpp"
 #include "sampling/Probe.hpp"
 
@@ -36,7 +37,7 @@ public:
 
     std::vector<double> sample(const Particles& particles, double l0) const override
     {
-        const double reach = 2 * l0;
+        const double reach = openTopReach * l0;
         CellList cells;
         cells.build(particles.position, reach, particles.dimension);
         long through = 0, onTop = 0;
@@ -49,7 +50,7 @@ public:
             double nearest = std::numeric_limits<double>::infinity();
             bool nearestIsDummy = false;
             // Without gravity there is no top: every such particle is in a wall.
-            bool boundaryAbove = up_.isZero();
+            bool isUnderBoundary = up_.isZero();
             cells.forEachCandidate(particles.position[i], [&](std::size_t j)
             {
                 if (particles.isFluid(j))
@@ -62,15 +63,15 @@ public:
                 {
                     return;
                 }
-                boundaryAbove = boundaryAbove || d.dot(up_) > 0;
+                isUnderBoundary = isUnderBoundary || mps::boundaryAbove(d, up_, reach);
                 if (r < nearest)
                 {
                     nearest = r;
                     nearestIsDummy = particles.type[j] == ParticleType::dummy;
                 }
             });
-            through += nearestIsDummy && boundaryAbove;
-            onTop += nearestIsDummy && !boundaryAbove;
+            through += nearestIsDummy && isUnderBoundary;
+            onTop += nearestIsDummy && !isUnderBoundary;
         }
         return {double(through), double(onTop)};
     }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "simulation/Domain.hpp"
 
+#include "boundary/openTop.hpp"
 #include "core/Log.hpp"
 #include "core/Parallel.hpp"
 
@@ -27,7 +28,7 @@ std::string Domain::describe() const
 Domain domainOf(const Particles& particles, const Vector& g, double l0)
 {
     Domain domain;
-    domain.reach = 2 * l0;
+    domain.reach = openTopReach * l0;
     if (g.norm() > 0)
     {
         domain.up = -g / g.norm();
@@ -52,8 +53,8 @@ Domain domainOf(const Particles& particles, const Vector& g, double l0)
 
 namespace
 {
-//- No wall or dummy particle within reach above x: x has left over the walls' top. Looks at
-//  every particle, but only for the few that leave in a step.
+//- No wall or dummy particle within reach above x: x has left over the walls' top
+//  (boundary/openTop.hpp). Looks at every particle, but only for the few that leave in a step.
 bool overTop(const Particles& particles, const Domain& domain, const Vector& x)
 {
     if (domain.up.isZero())
@@ -63,7 +64,7 @@ bool overTop(const Particles& particles, const Domain& domain, const Vector& x)
     for (std::size_t j = 0; j < particles.size(); ++j)
     {
         const Vector d = particles.position[j] - x;
-        if (!particles.isFluid(j) && d.norm() < domain.reach && d.dot(domain.up) > 0)
+        if (!particles.isFluid(j) && boundaryAbove(d, domain.up, domain.reach))
         {
             return false;
         }

@@ -8,7 +8,7 @@
 //  neighbour grid and the Courant limit) nor hides a leak. The report tells the two apart: a
 //  particle that leaves with no wall or dummy particle above it (along -g, within 2 l0) went
 //  over the walls' open top, as water thrown over a tank's rim; any other went through a wall
-//  or the floor (the notion of the wallPenetration probe's onWallTop).
+//  or the floor (boundary/openTop.hpp, as the wallPenetration probe's onWallTop).
 #include "particles/Particles.hpp"
 
 #include <string>
@@ -21,7 +21,7 @@ struct Domain
     Vector high = Vector::Constant(1e300);
     double wallHeight = 0; // extent of the walls along g
     Vector up = Vector::Zero(); // -g / |g|; zero without gravity (no top to go over)
-    double reach = 0;           // 2 l0: how far around a leaving particle walls are looked for
+    double reach = 0;           // openTopReach l0: how far around a leaving particle to look
 
     bool contains(const Vector& x) const
     {

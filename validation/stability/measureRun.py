@@ -88,8 +88,13 @@ def pressure_noise(t: np.ndarray, p: np.ndarray, tau: float = TAU) -> float:
     return float(np.std(p[inside] - slow))
 
 
+def rises(e: np.ndarray) -> np.ndarray:
+    """E(t) - min over s <= t of E(s) at each sample"""
+    return e - np.minimum.accumulate(e)
+
+
 def largest_rise(e: np.ndarray) -> float:
-    return float(np.max(e - np.minimum.accumulate(e))) if len(e) else math.nan
+    return float(np.max(rises(e))) if len(e) else math.nan
 
 
 def largest_rise_window(t: np.ndarray, e: np.ndarray) -> list[float]:
@@ -97,7 +102,7 @@ def largest_rise_window(t: np.ndarray, e: np.ndarray) -> list[float]:
     tell a start-up transient from a rise late in the run"""
     if not len(e):
         return [math.nan, math.nan]
-    peak = int(np.argmax(e - np.minimum.accumulate(e)))
+    peak = int(np.argmax(rises(e)))
     return [float(t[int(np.argmin(e[:peak + 1]))]), float(t[peak])]
 
 
@@ -157,7 +162,7 @@ def measure(case: Path, status: int, wall: float) -> dict:
         row["lost_found"] = len(split)
         row["lost_detail"] = split
         row["write_interval"] = float(folders[1].name) - float(folders[0].name)
-    if info["case"] == "stillTank" and time_folders(case):
+    if info["case"] == "stillTank" and folders:
         row["drift_max"], row["drift_median"] = drift(case, l0)
     if info["case"] == "sloshing":
         header, heights = csv(case, "waterHeight")
