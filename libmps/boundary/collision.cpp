@@ -2,52 +2,149 @@
 #include "boundary/collision.hpp"
 
 #include "core/Parallel.hpp"
+#include "core/optionByName.hpp"
 
 namespace mps
 {
+const std::vector<std::string>& wallResponseNames()
+{
+    static const std::vector<std::string> names{"equalMass", "reflect"};
+    return names;
+}
+
+WallResponse wallResponse(const std::string& name)
+{
+    return optionByName<WallResponse>(wallResponseNames(), name);
+}
+
+namespace
+{
+//- One fluid particle's collisions, from the velocities before any collision (Jacobi style),
+//  so that the result does not depend on the order of the particles or on the thread count.
+class ParticleCollisions
+{
+public:
+    ParticleCollisions(const Particles& particles, const CollisionSettings& settings, Scalar l0)
+        : x_(particles.position), u_(particles.velocity), particles_(particles),
+          fluidReach_(settings.distance * l0), wallReach_(settings.wallDistance * l0),
+          restitution_(settings.restitution), response_(settings.wallResponse)
+    {
+    }
+
+    //- The velocity of fluid particle i after its collisions; adds the colliding pairs to count.
+    Vector velocityAfter(std::size_t i, std::span<const Neighbour> neighbours,
+                         double& count) const
+    {
+        Vector u = u_[i];
+        for (const Neighbour& nb : neighbours)
+        {
+            const bool wall = !particles_.isFluid(nb.j);
+            if (!(wall && response_ == WallResponse::reflect) && inReach(nb))
+            {
+                u -= equalMassChange(i, nb, count);
+            }
+        }
+        if (response_ == WallResponse::reflect)
+        {
+            u = reflectedOffWalls(i, neighbours, u, count);
+        }
+        return u;
+    }
+
+private:
+    bool inReach(const Neighbour& nb) const
+    {
+        const Scalar reach = particles_.isFluid(nb.j) ? fluidReach_ : wallReach_;
+        return nb.r < reach && nb.r > 0;
+    }
+
+    Vector normal(std::size_t i, const Neighbour& nb) const { return (x_[nb.j] - x_[i]) / nb.r; }
+
+    //- An inelastic collision of equal masses: i's half of the impulse along the pair's normal.
+    Vector equalMassChange(std::size_t i, const Neighbour& nb, double& count) const
+    {
+        const Vector n = normal(i, nb);
+        const Scalar approach = (u_[i] - u_[nb.j]).dot(n);
+        if (approach <= 0)
+        {
+            return Vector::Zero();
+        }
+        ++count;
+        return 0.5 * (1 + restitution_) * approach * n;
+    }
+
+    //- reflect: u along the mean normal of the approaching wall contacts, reversed and scaled
+    //  by the restitution (the wall does not move); equalMass where that normal is undefined.
+    Vector reflectedOffWalls(std::size_t i, std::span<const Neighbour> neighbours, Vector u,
+                             double& count) const
+    {
+        Vector normalSum = Vector::Zero();
+        Scalar weightSum = 0;
+        double contacts = 0;
+        for (const Neighbour& nb : neighbours)
+        {
+            if (particles_.isFluid(nb.j) || !inReach(nb) || u.dot(normal(i, nb)) <= 0)
+            {
+                continue;
+            }
+            const Scalar w = wallReach_ / nb.r - 1;
+            normalSum += w * normal(i, nb);
+            weightSum += w;
+            ++contacts;
+        }
+        if (contacts == 0)
+        {
+            return u;
+        }
+        count += contacts;
+        // Contacts on opposite sides (level with a wall row): no one direction to reverse.
+        if (normalSum.norm() <= 1e-6 * weightSum)
+        {
+            for (const Neighbour& nb : neighbours)
+            {
+                if (!particles_.isFluid(nb.j) && inReach(nb))
+                {
+                    double ignored = 0;
+                    u -= equalMassChange(i, nb, ignored);
+                }
+            }
+            return u;
+        }
+        const Vector n = normalSum.normalized();
+        const Scalar approach = u.dot(n);
+        return approach > 0 ? Vector(u - (1 + restitution_) * approach * n) : u;
+    }
+
+    const std::vector<Vector>& x_;
+    const std::vector<Vector>& u_;
+    const Particles& particles_;
+    Scalar fluidReach_, wallReach_, restitution_;
+    WallResponse response_;
+};
+} // namespace
+
 std::size_t collide(Particles& particles, const NeighbourList& neighbours,
                     const CollisionSettings& settings, Scalar l0, Scalar dt,
                     std::vector<Vector>& velocityWork, std::vector<char>& moved)
 {
-    const Scalar fluidReach = settings.distance * l0;
-    const Scalar wallReach = settings.wallDistance * l0;
-    const Scalar factor = 0.5 * (1 + settings.restitution);
-    const auto& x = particles.position;
-    const auto& u = particles.velocity;
-    // All impulses are computed from the velocities before any collision (Jacobi style), so
-    // the result does not depend on the order of the particles or on the thread count.
+    const ParticleCollisions collisions(particles, settings, l0);
     const double pairs = parallelSum(particles.size(), [&](std::size_t i)
     {
-        velocityWork[i] = u[i];
-        if (!particles.isFluid(i))
-        {
-            return 0.0;
-        }
+        velocityWork[i] = particles.velocity[i];
         double count = 0;
-        for (const Neighbour& nb : neighbours[i])
+        if (particles.isFluid(i))
         {
-            const Scalar reach = particles.isFluid(nb.j) ? fluidReach : wallReach;
-            if (nb.r >= reach || nb.r <= 0)
-            {
-                continue;
-            }
-            const Vector normal = (x[nb.j] - x[i]) / nb.r;
-            const Scalar approach = (u[i] - u[nb.j]).dot(normal);
-            if (approach > 0)
-            {
-                velocityWork[i] -= factor * approach * normal;
-                ++count;
-            }
+            velocityWork[i] = collisions.velocityAfter(i, neighbours[i], count);
         }
         return count;
     });
     moved.resize(particles.size());
     parallelFor(particles.size(), [&](std::size_t i)
     {
-        moved[i] = particles.isFluid(i) && velocityWork[i] != u[i];
+        moved[i] = particles.isFluid(i) && velocityWork[i] != particles.velocity[i];
         if (moved[i])
         {
-            particles.position[i] += dt * (velocityWork[i] - u[i]);
+            particles.position[i] += dt * (velocityWork[i] - particles.velocity[i]);
             particles.velocity[i] = velocityWork[i];
         }
     });

@@ -19,24 +19,52 @@
 //  that way (2026-12-15, L/10, at 0.38 s). A wallDistance above 0.707 stops the approach
 //  before the plane; fluid next to a wall at rest sits l0 from it, outside the reach.
 //
+//  `wallResponse` says what a fluid particle does against the walls and dummies in reach:
+//    equalMass  each wall pair as the fluid pairs, as if the wall particle could move: the
+//               fluid particle takes half of an equal-mass impulse, so its approach falls to
+//               (1 - e)/2 of itself and goes on. Under gravity a droplet at rest on a wall's
+//               top row (no pressure holds it: a spray particle has P = 0) keeps sinking
+//               between the row's particles, and once level with them no contact has a
+//               vertical part left: it falls through the wall.
+//    reflect    the wall does not move, so the particle takes the whole impulse: its velocity
+//               along the mean normal n of its approaching wall contacts (weighted by
+//               reach / r - 1, the nearest counting most) is reversed and scaled by e,
+//               u' = u - (1 + e)(u.n) n, once per step, so that several contacts reverse no
+//               more than one would and |u'| <= |u|. A particle with approaching contacts
+//               whose normals cancel (level with a wall row, n undefined) keeps equalMass.
+//  Fluid pairs are the same under both.
+//
 //  Example (system/mpsSchemes)
 //      collision:
 //          distance: 0.5      # in l0
 //          wallDistance: 0.8  # in l0, fluid against wall and dummy particles
 //          restitution: 0.2
+//          wallResponse: reflect  # default equalMass
 #include "neighbour/NeighbourList.hpp"
 #include "particles/Particles.hpp"
 
+#include <string>
 #include <vector>
 
 namespace mps
 {
+//- What a fluid particle does against a wall or dummy particle in reach (the header above).
+enum class WallResponse
+{
+    equalMass,
+    reflect
+};
+const std::vector<std::string>& wallResponseNames();
+//- The response of a name in wallResponseNames().
+WallResponse wallResponse(const std::string& name);
+
 struct CollisionSettings
 {
     bool enabled = false;
     Scalar distance = 0.5;     // in l0, fluid pairs
     Scalar wallDistance = 0.5; // in l0, fluid against wall and dummy particles
     Scalar restitution = 0.2;
+    WallResponse wallResponse = WallResponse::equalMass;
 };
 
 //- Applies the collisions to the fluid particles; velocityWork is scratch (size n). Only the

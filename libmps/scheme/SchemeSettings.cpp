@@ -64,6 +64,8 @@ SchemeSettings SchemeSettings::read(const Dictionary& dict)
         s.collision.wallDistance = collision->getOrDefault<double>(
             "wallDistance", s.collision.distance, openInterval(0, 1));
         s.collision.restitution = collision->get<double>("restitution", closedInterval(0, 1));
+        s.collision.wallResponse = mps::wallResponse(
+            collision->getWordOrDefault("wallResponse", "equalMass", wallResponseNames()));
     }
     if (const auto shifting = dict.optionalSubDict("shifting"))
     {
@@ -169,9 +171,11 @@ std::string SchemeSettings::summary() const
     text += format("    viscousTerm       %s\n",
                    viscousTermNames()[static_cast<std::size_t>(viscousTerm)].c_str());
     text += collision.enabled ? format("    collision         distance %.3g l0, wallDistance %.3g l0, "
-                                       "restitution %.3g\n",
+                                       "restitution %.3g, wallResponse %s\n",
                                        collision.distance, collision.wallDistance,
-                                       collision.restitution)
+                                       collision.restitution,
+                                       wallResponseNames()[static_cast<std::size_t>(
+                                           collision.wallResponse)].c_str())
                               : std::string("    collision         off\n");
     text += shifting.enabled ? format("    shifting          coefficient %.3g, maxShift %.3g l0, "
                                       "nearSurface %s\n",
