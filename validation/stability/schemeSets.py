@@ -44,6 +44,10 @@ SCHEMES: dict[str, tuple[str, dict]] = {
     "current-sparse05-atPredicted": ("current-sparse05 with viscousTerm atPredicted",
                                      {"surfaceDetection.sparse": 0.5,
                                       "viscousTerm": "atPredicted"}),
+    "current-reflect": ("the tutorials' mpsSchemes with collision.wallResponse reflect (off a "
+                        "wall, the fluid particle takes the whole impulse: its approach along "
+                        "the contacts' mean normal reversed by e; boundary/collision.hpp)",
+                        {"collision.wallResponse": "reflect"}),
     "current-stillTank": ("the tutorials' mpsSchemes with the stillTank tutorial's three keys: "
                           "gradient correctedFluid, correctedRepulsion none, wallPressure "
                           "hydrostatic (tutorials/stillTank)",

@@ -32,10 +32,8 @@ TEST(ShiftingSetting, tangentialIsReadAndSummarised)
 
 TEST(ShiftingSetting, unknownNameListsTheValidOnes)
 {
-    const std::string message =
-        mps::test::schemesReadError(schemes + "    nearSurface: normal\n");
-    EXPECT_NE(message.find("system/mpsSchemes:6"), std::string::npos) << message;
-    EXPECT_NE(message.find("'normal'"), std::string::npos) << message;
-    EXPECT_NE(message.find("full tangential"), std::string::npos) << message;
+    EXPECT_TRUE(mps::test::failsNamingTheValidOptions(schemes + "    nearSurface: normal\n",
+                                                      "system/mpsSchemes:6", "normal",
+                                                      "full tangential"));
 }
 } // namespace

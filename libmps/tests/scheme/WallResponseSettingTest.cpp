@@ -32,10 +32,8 @@ TEST(WallResponseSetting, reflectIsReadAndSummarised)
 
 TEST(WallResponseSetting, unknownNameListsTheValidOnes)
 {
-    const std::string message =
-        mps::test::schemesReadError(schemes + "    wallResponse: bounce\n");
-    EXPECT_NE(message.find("system/mpsSchemes:7"), std::string::npos) << message;
-    EXPECT_NE(message.find("'bounce'"), std::string::npos) << message;
-    EXPECT_NE(message.find("equalMass reflect"), std::string::npos) << message;
+    EXPECT_TRUE(mps::test::failsNamingTheValidOptions(schemes + "    wallResponse: bounce\n",
+                                                      "system/mpsSchemes:7", "bounce",
+                                                      "equalMass reflect"));
 }
 } // namespace
