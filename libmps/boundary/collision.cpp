@@ -36,15 +36,9 @@ public:
                          double& count) const
     {
         Vector u = u_[i];
-        for (const Neighbour& nb : neighbours)
-        {
-            const bool wall = !particles_.isFluid(nb.j);
-            if (!(wall && response_ == WallResponse::reflect) && inReach(nb))
-            {
-                u -= equalMassChange(i, nb, count);
-            }
-        }
-        if (response_ == WallResponse::reflect)
+        const bool reflect = response_ == WallResponse::reflect;
+        collideEqualMass(i, neighbours, reflect ? Pairs::fluid : Pairs::all, u, count);
+        if (reflect)
         {
             u = reflectedOffWalls(i, neighbours, u, count);
         }
@@ -59,6 +53,28 @@ private:
     }
 
     Vector normal(std::size_t i, const Neighbour& nb) const { return (x_[nb.j] - x_[i]) / nb.r; }
+
+    enum class Pairs
+    {
+        all,
+        fluid,
+        walls // wall and dummy particles
+    };
+
+    //- Subtracts from u the equalMass changes of i's pairs of a kind in reach, in the
+    //  neighbours' order.
+    void collideEqualMass(std::size_t i, std::span<const Neighbour> neighbours, Pairs pairs,
+                          Vector& u, double& count) const
+    {
+        for (const Neighbour& nb : neighbours)
+        {
+            const bool fluid = particles_.isFluid(nb.j);
+            if ((pairs == Pairs::all || fluid == (pairs == Pairs::fluid)) && inReach(nb))
+            {
+                u -= equalMassChange(i, nb, count);
+            }
+        }
+    }
 
     //- An inelastic collision of equal masses: i's half of the impulse along the pair's normal.
     Vector equalMassChange(std::size_t i, const Neighbour& nb, double& count) const
@@ -83,14 +99,18 @@ private:
         double contacts = 0;
         for (const Neighbour& nb : neighbours)
         {
-            if (particles_.isFluid(nb.j) || !inReach(nb) || u.dot(normal(i, nb)) <= 0)
+            if (particles_.isFluid(nb.j) || !inReach(nb))
             {
                 continue;
             }
-            const Scalar w = wallReach_ / nb.r - 1;
-            normalSum += w * normal(i, nb);
-            weightSum += w;
-            ++contacts;
+            const Vector n = normal(i, nb);
+            if (u.dot(n) > 0)
+            {
+                const Scalar w = wallReach_ / nb.r - 1;
+                normalSum += w * n;
+                weightSum += w;
+                ++contacts;
+            }
         }
         if (contacts == 0)
         {
@@ -100,14 +120,8 @@ private:
         // Contacts on opposite sides (level with a wall row): no one direction to reverse.
         if (normalSum.norm() <= 1e-6 * weightSum)
         {
-            for (const Neighbour& nb : neighbours)
-            {
-                if (!particles_.isFluid(nb.j) && inReach(nb))
-                {
-                    double ignored = 0;
-                    u -= equalMassChange(i, nb, ignored);
-                }
-            }
+            double counted = 0; // counted above as contacts
+            collideEqualMass(i, neighbours, Pairs::walls, u, counted);
             return u;
         }
         const Vector n = normalSum.normalized();
